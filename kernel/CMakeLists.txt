@@ -1,50 +1,44 @@
-# The Whirl kernel: interfaces, registry and plugin loader, rotor model, units, analyses.
-# It never includes a plugin header.
-# Sources of the isolated-mass (six-degree-of-freedom) analyses live in src/isolator/.
-file(GLOB WHIRL_ISOLATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/isolator/*.cpp)
-# Damped analyses (unbalance / asynchronous response, damped modes; issue 4) live in src/damped/.
-file(GLOB WHIRL_DAMPED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/damped/*.cpp)
-add_library(whirl_kernel SHARED
-  ${WHIRL_ISOLATOR_SOURCES}
-  ${WHIRL_DAMPED_SOURCES}
-  src/Error.cpp
-  src/Units.cpp
-  src/Params.cpp
-  src/Interfaces.cpp
-  src/Registry.cpp
-  src/RotorModel.cpp
-  src/ModelReader.cpp
-  src/Grid.cpp
-  src/LateralSystem.cpp
-  src/LateralModes.cpp
-  src/TorsionalSystem.cpp
-  src/TorsionalModes.cpp
-  src/NaturalSpline.cpp
-  src/Orbit.cpp
-  src/LevelOne.cpp
-  src/LevelTwo.cpp
-  src/Campbell.cpp
-  src/StaticLoads.cpp
-  src/Pedestal.cpp
-)
-add_library(whirl::kernel ALIAS whirl_kernel)
-target_include_directories(whirl_kernel PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(whirl_kernel
-  PUBLIC Eigen3::Eigen
-  PRIVATE tomlplusplus::tomlplusplus Boost::headers ${CMAKE_DL_LIBS} whirl_warnings)
-target_compile_definitions(whirl_kernel PRIVATE WHIRL_PLUGIN_SUBDIR="${WHIRL_PLUGIN_SUBDIR}")
-set_target_properties(whirl_kernel PROPERTIES OUTPUT_NAME whirl VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR})
-# Install: library, headers and the CMake package (find_package(Whirl) -> whirl::kernel and
-# whirl_add_plugin(); cmake/WhirlConfig.cmake.in) for third-party plugins.
-set_target_properties(whirl_kernel PROPERTIES EXPORT_NAME kernel)
-install(TARGETS whirl_kernel EXPORT WhirlTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/whirl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The Whirl libraries, in layers (docs/architecture.md):
+#   sdk/      whirl::sdk      core, units, parameters, the interfaces and the registry: the
+#                             only thing a plugin needs, and the plugin ABI
+#   rotor/    whirl::rotor    the rotor model and its analyses (impedance method, damped, torsion)
+#   isolator/ whirl::isolator the six-degree-of-freedom isolated mass and its analyses
+#   io/       whirl::io       model files (TOML), time histories
+# None of them includes a plugin header; each library's include/ and src/ mirror each other.
+# whirl::kernel is the set of all of them (what tests and the program link).
 include(CMakePackageConfigHelpers)
+
+function(whirl_add_library name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(whirl_${name} SHARED ${L_SOURCES})
+  add_library(whirl::${name} ALIAS whirl_${name})
+  target_include_directories(whirl_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(whirl_${name} PUBLIC ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS} whirl_warnings)
+  target_compile_features(whirl_${name} PUBLIC cxx_std_17)
+  set_target_properties(whirl_${name} PROPERTIES OUTPUT_NAME whirl_${name} VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME ${name})
+  install(TARGETS whirl_${name} EXPORT WhirlTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/whirl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+add_subdirectory(sdk)
+add_subdirectory(rotor)
+add_subdirectory(isolator)
+add_subdirectory(io)
+
+add_library(whirl_kernel INTERFACE)
+add_library(whirl::kernel ALIAS whirl_kernel)
+target_link_libraries(whirl_kernel INTERFACE whirl_sdk whirl_rotor whirl_isolator whirl_io)
+set_target_properties(whirl_kernel PROPERTIES EXPORT_NAME kernel)
+install(TARGETS whirl_kernel EXPORT WhirlTargets)
+
+# Install: libraries, headers and the CMake package (find_package(Whirl) -> whirl::sdk,
+# whirl::rotor, whirl::isolator, whirl::io, whirl::kernel and whirl_add_plugin();
+# cmake/WhirlConfig.cmake.in) for third-party plugins.
 set(WHIRL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Whirl)
 install(EXPORT WhirlTargets NAMESPACE whirl:: DESTINATION ${WHIRL_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/WhirlConfig.cmake.in

@@ -3,7 +3,7 @@
 # the plugin and the tool. The shipped tables (tables/*.csv, written by whirl-bearing-table)
 # are compiled into the plugin and selected with `builtin = "<file stem>"`.
 add_library(whirl_reynolds STATIC ReynoldsSolver.cpp ShortBearing.cpp)
-target_link_libraries(whirl_reynolds PUBLIC whirl::kernel PRIVATE whirl_warnings)
+target_link_libraries(whirl_reynolds PUBLIC whirl::sdk PRIVATE whirl_warnings)
 target_include_directories(whirl_reynolds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 file(GLOB WHIRL_FLUID_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/*.csv)

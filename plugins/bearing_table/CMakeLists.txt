@@ -2,7 +2,7 @@
 # spline-interpolated coefficient tables). The support library is static, position
 # independent and linked privately into each bearing plugin that uses it.
 add_library(whirl_bearing_tables STATIC CsvTable.cpp CoefficientTable.cpp)
-target_link_libraries(whirl_bearing_tables PUBLIC whirl::kernel PRIVATE whirl_warnings)
+target_link_libraries(whirl_bearing_tables PUBLIC whirl::sdk PRIVATE whirl_warnings)
 target_include_directories(whirl_bearing_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 whirl_add_plugin(bearing_table

@@ -7,7 +7,7 @@
 
 #include <Eigen/Dense>
 
-#include "whirl/analysis/Orbit.hpp"
+#include "whirl/core/Orbit.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace whirl::plugins::state_space {
@@ -85,12 +85,11 @@ StateSpace::~StateSpace() = default;
 int StateSpace::reducedSize() const { return last_size_; }
 
 const ReducedRotor& StateSpace::reduced(const DampedSystem& sys, double spin, double nu) const {
-  const RotorModel& m = sys.model();
+  const AssembledRotor& m = sys.rotor();
   std::ostringstream key;
   key.precision(17);
   key << &sys.element() << '|' << o_.elements_per_segment << '|' << o_.modes << '|' << o_.reduction << '|';
-  for (int k = 0; k < int(m.segments.size()); ++k) {
-    const SegmentSection s = m.section(k);
+  for (const SegmentSection& s : m.segments) {
     key << s.length << ',' << s.EI << ',' << s.mu << ',' << s.rhoI << ',' << s.rhoJ << ';';
   }
   for (const auto& b : m.bodies) key << b.station << ',' << b.mass << ',' << b.polar << ',' << b.transverse << ',' << b.cg_offset << ';';
@@ -106,7 +105,7 @@ const ReducedRotor& StateSpace::reduced(const DampedSystem& sys, double spin, do
   auto node = [&](int station) { return station * ne; };
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nd, nd), K = Eigen::MatrixXd::Zero(nd, nd), P = Eigen::MatrixXd::Zero(nd, nd);
   for (int k = 0; k < nseg; ++k) {
-    const SegmentSection s = m.section(k);
+    const SegmentSection& s = m.segments[std::size_t(k)];
     const double l = s.length / ne;
     Eigen::Matrix4d ke, me;
     ke << 12, 6 * l, -12, 6 * l, 6 * l, 4 * l * l, -6 * l, 2 * l * l, -12, -6 * l, 12, -6 * l, 6 * l, 2 * l * l, -6 * l,

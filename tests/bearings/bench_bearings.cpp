@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "TestSupport.hpp"
-#include "whirl/analysis/LevelTwo.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/rotor/LevelTwo.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 

@@ -9,7 +9,7 @@
 
 #include "StaticLoadFill.hpp"
 #include "TestSupport.hpp"
-#include "whirl/analysis/StaticLoads.hpp"
+#include "whirl/rotor/StaticLoads.hpp"
 #include "whirl/bearing/StaticLoadParameter.hpp"
 #include "whirl/core/Error.hpp"
 

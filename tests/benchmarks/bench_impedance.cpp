@@ -4,9 +4,9 @@
 #include <Eigen/LU>
 
 #include "TestSupport.hpp"
-#include "whirl/analysis/Campbell.hpp"
-#include "whirl/analysis/LevelTwo.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/rotor/Campbell.hpp"
+#include "whirl/rotor/LevelTwo.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 

@@ -7,7 +7,7 @@
 #include <new>
 
 #include "TestSupport.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 // --- peak heap use, counted by replacing the global allocator of this benchmark binary ---
 namespace {

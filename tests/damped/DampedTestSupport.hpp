@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 
 #include "TestSupport.hpp"
-#include "whirl/damped/DampedAnalysis.hpp"
+#include "whirl/rotor/DampedAnalysis.hpp"
 
 namespace whirl::test {
 

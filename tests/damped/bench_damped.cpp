@@ -7,8 +7,8 @@
 
 #include <memory>
 
-#include "whirl/damped/DampedAnalysis.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/rotor/DampedAnalysis.hpp"
+#include "whirl/io/ModelReader.hpp"
 #include "whirl/plugin/Registry.hpp"
 
 using namespace whirl;

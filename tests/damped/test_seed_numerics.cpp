@@ -7,7 +7,7 @@
 
 #include "DampedTestSupport.hpp"
 #include "DeterminantAndCofactors.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 using whirl::test::kPi;

@@ -13,7 +13,7 @@
 #include "deck/DeckWriter.hpp"
 #include "deck/WhirlInput.hpp"
 #include "deck/WhirlToDeck.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 using namespace whirl::deck;

@@ -13,7 +13,7 @@
 
 #include "TestSupport.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/isolator/IsolatedMassReader.hpp"
+#include "whirl/io/IsolatedMassReader.hpp"
 #include "whirl/isolator/SixDofSystem.hpp"
 
 namespace whirl::isolator::test {

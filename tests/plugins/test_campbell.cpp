@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "whirl/analysis/Campbell.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/rotor/Campbell.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 using whirl::test::kPi;

@@ -4,9 +4,9 @@
 #include <Eigen/Dense>
 
 #include "TestSupport.hpp"
-#include "whirl/analysis/LevelTwo.hpp"
+#include "whirl/rotor/LevelTwo.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 using whirl::test::kPi;

@@ -8,9 +8,9 @@
 #include <Eigen/LU>
 
 #include "TestSupport.hpp"
-#include "whirl/analysis/LateralModes.hpp"
-#include "whirl/analysis/LevelTwo.hpp"
-#include "whirl/bearing/Pedestal.hpp"
+#include "whirl/rotor/LateralModes.hpp"
+#include "whirl/rotor/LevelTwo.hpp"
+#include "whirl/rotor/Pedestal.hpp"
 #include "whirl/core/Error.hpp"
 
 using namespace whirl;

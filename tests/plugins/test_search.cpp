@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "TestSupport.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 using whirl::test::kPi;

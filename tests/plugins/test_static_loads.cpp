@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "TestSupport.hpp"
-#include "whirl/analysis/StaticLoads.hpp"
+#include "whirl/rotor/StaticLoads.hpp"
 #include "whirl/core/Error.hpp"
 
 using namespace whirl;

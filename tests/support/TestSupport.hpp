@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "whirl/analysis/LateralModes.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/LateralModes.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 #include "whirl/plugin/Registry.hpp"
 
 namespace whirl::test {

@@ -7,7 +7,7 @@
 #include <Eigen/LU>
 
 #include "TestSupport.hpp"
-#include "whirl/analysis/TorsionalModes.hpp"
+#include "whirl/rotor/TorsionalModes.hpp"
 #include "whirl/core/Error.hpp"
 
 using namespace whirl;

@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 
 #include "TestSupport.hpp"
-#include "whirl/analysis/TorsionalModes.hpp"
+#include "whirl/rotor/TorsionalModes.hpp"
 #include "whirl/core/Error.hpp"
 
 using namespace whirl;

@@ -9,7 +9,7 @@
 
 #include "CliSupport.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 namespace fs = std::filesystem;
 using namespace whirl;

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "whirl/core/Error.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
 

@@ -4,7 +4,7 @@
 
 #include "ParamText.hpp"
 #include "StaticLoadFill.hpp"
-#include "whirl/bearing/Pedestal.hpp"
+#include "whirl/rotor/Pedestal.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace whirl::app {

@@ -16,7 +16,7 @@
 
 #include "Settings.hpp"
 #include "whirl/bearing/BearingImpedance.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 #include "whirl/plugin/Registry.hpp"
 
 namespace whirl::app {

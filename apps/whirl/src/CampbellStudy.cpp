@@ -5,7 +5,7 @@
 
 #include "Progress.hpp"
 #include "Sweep.hpp"
-#include "whirl/analysis/Campbell.hpp"
+#include "whirl/rotor/Campbell.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace whirl::app {

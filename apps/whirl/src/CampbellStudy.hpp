@@ -9,7 +9,7 @@
 
 #include "ResultTable.hpp"
 #include "Settings.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 #include "whirl/plugin/Registry.hpp"
 
 namespace whirl::app {

@@ -9,7 +9,7 @@
 #include "Progress.hpp"
 #include "Sweep.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/damped/DampedAnalysis.hpp"
+#include "whirl/rotor/DampedAnalysis.hpp"
 
 namespace whirl::app {
 

@@ -8,7 +8,7 @@
 #include <Eigen/LU>
 
 #include "Sweep.hpp"
-#include "whirl/analysis/LevelTwo.hpp"
+#include "whirl/rotor/LevelTwo.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace whirl::app {

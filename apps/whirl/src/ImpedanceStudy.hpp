@@ -14,8 +14,8 @@
 
 #include "ResultTable.hpp"
 #include "Settings.hpp"
-#include "whirl/analysis/LevelTwo.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/LevelTwo.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 #include "whirl/plugin/Registry.hpp"
 
 namespace whirl::app {

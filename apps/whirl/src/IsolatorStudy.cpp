@@ -15,13 +15,13 @@
 #include "whirl/isolator/BaseInput.hpp"
 #include "whirl/isolator/BasePsd.hpp"
 #include "whirl/isolator/ExactTransient.hpp"
-#include "whirl/isolator/IsolatedMassReader.hpp"
+#include "whirl/io/IsolatedMassReader.hpp"
 #include "whirl/isolator/IsolatorOde.hpp"
 #include "whirl/isolator/RandomResponse.hpp"
 #include "whirl/isolator/ShockSpectrum.hpp"
 #include "whirl/isolator/SineResponse.hpp"
 #include "whirl/isolator/StaticAcceleration.hpp"
-#include "whirl/isolator/TimeHistoryReader.hpp"
+#include "whirl/io/TimeHistoryReader.hpp"
 #include "whirl/isolator/Transmissibility.hpp"
 
 namespace whirl::app {

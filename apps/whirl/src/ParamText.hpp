@@ -4,7 +4,7 @@
 /// plugin reads, converted to the report's unit system and labelled with its unit.
 #include <string>
 
-#include "whirl/bearing/Pedestal.hpp"
+#include "whirl/rotor/Pedestal.hpp"
 #include "whirl/core/Params.hpp"
 #include "whirl/core/Units.hpp"
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <sstream>
 
-#include "whirl/analysis/StaticLoads.hpp"
-#include "whirl/bearing/Pedestal.hpp"
+#include "whirl/rotor/StaticLoads.hpp"
+#include "whirl/rotor/Pedestal.hpp"
 #include "whirl/bearing/StaticLoadParameter.hpp"
 #include "whirl/core/Error.hpp"
 

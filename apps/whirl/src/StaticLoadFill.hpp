@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 #include "whirl/plugin/Registry.hpp"
 
 namespace whirl::app {

@@ -2,7 +2,7 @@
 
 #include <iomanip>
 
-#include "whirl/analysis/StaticLoads.hpp"
+#include "whirl/rotor/StaticLoads.hpp"
 
 namespace whirl::app {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ResultTable.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 #include "whirl/plugin/Registry.hpp"
 
 namespace whirl::app {

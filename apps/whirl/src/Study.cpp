@@ -21,10 +21,10 @@
 #include "StaticLoadStudy.hpp"
 #include "Sweep.hpp"
 #include "TorsionStudy.hpp"
-#include "whirl/analysis/LateralModes.hpp"
-#include "whirl/bearing/Pedestal.hpp"
+#include "whirl/rotor/LateralModes.hpp"
+#include "whirl/rotor/Pedestal.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 namespace whirl::app {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "Settings.hpp"
-#include "whirl/analysis/Grid.hpp"
+#include "whirl/search/Grid.hpp"
 
 namespace whirl::app {
 

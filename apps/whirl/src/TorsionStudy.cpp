@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "whirl/analysis/TorsionalModes.hpp"
+#include "whirl/rotor/TorsionalModes.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/core/Units.hpp"
 

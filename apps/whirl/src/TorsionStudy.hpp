@@ -13,7 +13,7 @@
 #include "ResultTable.hpp"
 #include "Settings.hpp"
 #include "whirl/element/ElementTransfer.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 #include "whirl/search/EigenStrategy.hpp"
 
 namespace whirl::app {

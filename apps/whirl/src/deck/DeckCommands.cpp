@@ -13,7 +13,7 @@
 #include "WhirlInput.hpp"
 #include "WhirlToDeck.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 namespace whirl::deck {
 

@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "whirl/analysis/Grid.hpp"
+#include "whirl/search/Grid.hpp"
 
 namespace whirl::deck {
 

@@ -5,7 +5,7 @@
 
 #include "../BearingRevision.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 namespace whirl::deck {
 

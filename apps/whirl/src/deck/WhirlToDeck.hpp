@@ -13,7 +13,7 @@
 #include "../Settings.hpp"
 #include "Deck.hpp"
 #include "whirl/bearing/BearingImpedance.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 
 namespace whirl::deck {
 

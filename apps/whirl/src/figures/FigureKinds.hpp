@@ -9,7 +9,7 @@
 #include "ResultTable.hpp"
 #include "figures/Figure.hpp"
 #include "whirl/core/Units.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 
 namespace whirl::app {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "whirl/core/Error.hpp"
-#include "whirl/model/ModelReader.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 namespace whirl::app {
 

@@ -7,7 +7,7 @@
 
 #include "ResultTable.hpp"
 #include "whirl/core/Units.hpp"
-#include "whirl/model/RotorModel.hpp"
+#include "whirl/rotor/RotorModel.hpp"
 
 namespace whirl::app {
 

@@ -1,0 +1,30 @@
+#include "whirl/core/Orbit.hpp"
+
+#include <cmath>
+
+namespace whirl {
+
+Orbit orbitFromWhirl(std::complex<double> a, std::complex<double> b) {
+  constexpr double kPi = 3.14159265358979323846;
+  Orbit o;
+  const double ma = std::abs(a), mb = std::abs(b);
+  o.major = ma + mb;
+  o.minor = ma - mb;
+  double incl = 0.5 * (std::arg(a) - std::arg(b));
+  while (incl > 0.5 * kPi) incl -= kPi;
+  while (incl <= -0.5 * kPi) incl += kPi;
+  o.inclination = (ma == 0.0 || mb == 0.0) ? 0.0 : incl;
+  o.phase = std::arg(a + std::conj(b));
+  const double hi = std::max(ma, mb);
+  o.ellipticity = hi > 0.0 ? std::min(ma, mb) / hi : 0.0;
+  return o;
+}
+
+void whirlFromCartesian(std::complex<double> x, std::complex<double> y, std::complex<double>& a,
+                        std::complex<double>& b) {
+  const std::complex<double> i(0.0, 1.0);
+  a = 0.5 * (x + i * y);
+  b = 0.5 * (x - i * y);
+}
+
+}  // namespace whirl
