@@ -3,7 +3,8 @@
 #                             only thing a plugin needs, and the plugin ABI
 #   rotor/    whirl::rotor    the rotor model and its analyses (impedance method, damped, torsion)
 #   isolator/ whirl::isolator the six-degree-of-freedom isolated mass and its analyses
-#   io/       whirl::io       model files (TOML), time histories
+#   io/       whirl::io       model and study files, time histories, result writers, decks
+#   study/    whirl::study    a study run, the built-in analyses' registration, comparisons
 # None of them includes a plugin header; each library's include/ and src/ mirror each other.
 # whirl::kernel is the set of all of them (what tests and the program link).
 include(CMakePackageConfigHelpers)
@@ -17,8 +18,9 @@ function(whirl_add_library name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(whirl_${name} PUBLIC ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS} whirl_warnings)
   target_compile_features(whirl_${name} PUBLIC cxx_std_17)
+  target_link_options(whirl_${name} PRIVATE -Wl,--no-undefined)
   set_target_properties(whirl_${name} PROPERTIES OUTPUT_NAME whirl_${name} VERSION ${PROJECT_VERSION}
-    SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME ${name})
+    SOVERSION ${PROJECT_VERSION_MAJOR} EXPORT_NAME ${name} INSTALL_RPATH "$ORIGIN")
   install(TARGETS whirl_${name} EXPORT WhirlTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -29,10 +31,11 @@ add_subdirectory(sdk)
 add_subdirectory(rotor)
 add_subdirectory(isolator)
 add_subdirectory(io)
+add_subdirectory(study)
 
 add_library(whirl_kernel INTERFACE)
 add_library(whirl::kernel ALIAS whirl_kernel)
-target_link_libraries(whirl_kernel INTERFACE whirl_sdk whirl_rotor whirl_isolator whirl_io)
+target_link_libraries(whirl_kernel INTERFACE whirl_sdk whirl_rotor whirl_isolator whirl_io whirl_study)
 set_target_properties(whirl_kernel PROPERTIES EXPORT_NAME kernel)
 install(TARGETS whirl_kernel EXPORT WhirlTargets)
 

@@ -1,20 +1,7 @@
 # The `whirl` command-line program. Study handling, settings and result output live in the
 # whirl_app library so that tests and later commands (compare, report) share them.
 add_library(whirl_app STATIC
-  src/Settings.cpp
-  src/Sweep.cpp
-  src/ResultTable.cpp
   src/Study.cpp
-  src/BearingRevision.cpp
-  src/ParamText.cpp
-  src/AnalysisSections.cpp
-  src/DampedStudy.cpp
-  src/ImpedanceStudy.cpp
-  src/CampbellStudy.cpp
-  src/StaticLoadStudy.cpp
-  src/StaticLoadFill.cpp
-  src/IsolatorStudy.cpp
-  src/TorsionStudy.cpp
   src/Progress.cpp
   src/compare/Variation.cpp
   src/compare/ResultValues.cpp

@@ -1,5 +1,6 @@
 // Static loads of fluid-film bearings from the rotor's static load distribution (issue 5):
-// filled into the bearings' `static_load` parameter before they are constructed, checked
+// computed before the bearings are constructed and given to them as the typed value of their
+// `static_load` parameter (whirl/rotor/RotorSystem.hpp), checked
 // against hand statics (determinate rotors) and the continuous-beam solution (three
 // bearings); the coefficients equal those of the same bearing given the load explicitly.
 #include <gtest/gtest.h>
@@ -7,14 +8,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "StaticLoadFill.hpp"
 #include "TestSupport.hpp"
+#include "whirl/rotor/RotorSystem.hpp"
 #include "whirl/rotor/StaticLoads.hpp"
 #include "whirl/bearing/StaticLoadParameter.hpp"
 #include "whirl/core/Error.hpp"
 
 using namespace whirl;
-using whirl::app::fillStaticLoads;
 using whirl::test::kPi;
 
 namespace {
@@ -28,14 +28,22 @@ BearingSpec film(const std::string& name, int station, const std::string& model,
   if (model == "fluid_film_table") p["builtin"] = RawParam{"plain360_LD0.50", "test", ""};
   if (model == "fluid_film_table") p["length"] = RawParam{"0.025", "test", ""};
   if (!load.empty()) p[kStaticLoadParameter] = RawParam{load, "test", ""};
-  return BearingSpec{name, station, model, p, "test"};
+  return BearingSpec{name, station, model, p, "test", {}, std::nullopt};
 }
 
 double shaftWeightPerLength(const RotorModel& m) { return kRho * kPi * kD * kD / 4 * m.units.gravitySI(); }
 
-/// Coefficients of bearing i of the model (its parameters as they stand) at `rpm`.
-BearingCoefficients at(const RotorModel& m, std::size_t i, double rpm) {
-  const auto b = test::registry().make<BearingImpedance>(m.bearings[i].model, m.bearings[i].params, m.units, "test");
+/// Coefficients of bearing i of the model at `rpm`: its parameters as they stand, with the
+/// static load filled for it (if any) as its typed value.
+BearingCoefficients at(const RotorModel& m, std::size_t i, double rpm, const std::vector<FilledStaticLoad>& filled = {}) {
+  RawParams raw = m.bearings[i].params;
+  std::map<std::string, ParamSet::Value> typed;
+  for (const auto& f : filled)
+    if (f.bearing == m.bearings[i].name) {
+      typed[kStaticLoadParameter] = f.load;
+      raw.erase(kStaticLoadParameter);
+    }
+  const auto b = test::registry().make<BearingImpedance>(m.bearings[i].model, raw, m.units, "test", typed);
   return b->coefficients(rpm * 2 * kPi / 60, 0.0);
 }
 
@@ -61,13 +69,12 @@ TEST(StaticLoadFill, SymmetricRotorGivesHalfTheWeightToEachBearing) {
       // a determinate rotor: exact up to round-off, whatever the support stiffness
       std::printf("%s symmetric: W %.10g N vs half the weight %.10g N\n", key.c_str(), filled[std::size_t(i)].load, half);
       EXPECT_NEAR(filled[std::size_t(i)].load / half, 1.0, 1e-9) << key;
-      EXPECT_NEAR(std::stod(m.bearings[std::size_t(i)].params.at("static_load").text) / half, 1.0, 1e-9);
     }
     RotorModel given = m;
     given.bearings = {film("A", 0, key, std::to_string(half)), film("B", 4, key, std::to_string(half))};
     for (double rpm : {3000.0, 9000.0})
       for (std::size_t i = 0; i < 2; ++i)  // std::to_string keeps 6 decimals of ~200 N: 1e-8 relative
-        expectSameCoefficients(at(m, i, rpm), at(given, i, rpm), 1e-7);
+        expectSameCoefficients(at(m, i, rpm, filled), at(given, i, rpm), 1e-7);
   }
 }
 
@@ -78,7 +85,7 @@ TEST(StaticLoadFill, AsymmetricRotorMatchesHandStaticsAndKeepsExplicitLoads) {
   RotorModel m = test::uniformShaft(1.2, kD, 6);
   m.bodies.push_back(RigidBody{"disk", 6, 15.0, 0.1, 0.05, 0.04});
   m.bearings = {film("A", 1, "short_bearing", "auto"),
-                BearingSpec{"B", 5, "linear", test::params({{"k", "2e8"}}), "test"}};
+                BearingSpec{"B", 5, "linear", test::params({{"k", "2e8"}}), "test", {}, std::nullopt}};
   const double g = m.units.gravitySI(), shaft = shaftWeightPerLength(m) * 1.2, W = 15.0 * g;
   const double total = shaft + W, cg = (shaft * 0.6 + W * 1.24) / total;
   const double RA = total * (1.0 - cg) / 0.8;  // moments about B (z = 1.0)
@@ -86,15 +93,19 @@ TEST(StaticLoadFill, AsymmetricRotorMatchesHandStaticsAndKeepsExplicitLoads) {
   ASSERT_EQ(filled.size(), 1u);
   std::printf("asymmetric: W_A %.10g N vs hand statics %.10g N (total %.6g N)\n", filled[0].load, RA, total);
   EXPECT_NEAR(filled[0].load / RA, 1.0, 1e-9);
-  // the static_loads analysis on the constructed bearings gives the same load without
-  // evaluating the fluid-film bearing at standstill (it would refuse 0 rpm)
-  const auto brg = test::makeBearings(m);
-  const StaticLoadResult r = staticLoads(m, brg.view);
+  // the static_loads analysis on the bearings of the rotor system (its own fill) gives the same
+  // load without evaluating the fluid-film bearing at standstill (it would refuse 0 rpm)
+  RotorModel unfilled = m;
+  unfilled.bearings[0] = film("A", 1, "short_bearing", "auto");
+  const RotorSystem system(test::registry(), unfilled, RotorSystemSettings{});
+  ASSERT_EQ(system.filledStaticLoads().size(), 1u);
+  EXPECT_EQ(system.filledStaticLoads()[0].load, filled[0].load);
+  const StaticLoadResult r = staticLoads(system.model(), system.bearings());
   EXPECT_NEAR(r.bearings[0].load_x / RA, 1.0, 1e-9);
   EXPECT_NEAR(r.bearings[1].load_x / (total - RA), 1.0, 1e-9);
   RotorModel given = m;
   given.bearings[0] = film("A", 1, "short_bearing", std::to_string(RA));
-  expectSameCoefficients(at(m, 0, 6000.0), at(given, 0, 6000.0), 1e-7);
+  expectSameCoefficients(at(m, 0, 6000.0, filled), at(given, 0, 6000.0), 1e-7);
   // an explicit value is never replaced
   RotorModel keep = given;
   keep.bearings[0] = film("A", 1, "short_bearing", "123.5");
@@ -105,7 +116,7 @@ TEST(StaticLoadFill, AsymmetricRotorMatchesHandStaticsAndKeepsExplicitLoads) {
 TEST(StaticLoadFill, ThreeBearingsStaticallyIndeterminate) {
   // uniform shaft, two equal spans l on three fluid-film bearings (rigid supports in the
   // static solve): reactions 3/8, 10/8, 3/8 of q l (continuous beam, three-moment equation).
-  // Tolerance 1e-5: the supports stand in as 1e6 x the shaft's 48 EI/L^3 (app::rigidSupportStiffness);
+  // Tolerance 1e-5: the supports stand in as 1e6 x the shaft's 48 EI/L^3 (rigidSupportStiffness);
   // their compliance shifts the loads by 1.2e-6 here.
   for (int n : {4, 400}) {  // 400 segments: the stand-in stiffness is then below the segments' own
     RotorModel m = test::uniformShaft(1.0, kD, n);

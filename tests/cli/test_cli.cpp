@@ -269,11 +269,11 @@ TEST(BrokenStudy, TypoEmptyWindowAndTooFewPoints) {
   EXPECT_NE(r.err.find("empty window"), std::string::npos) << r.err;
   r = runCli(base + " -c " + writeFile("points.ini", std::string(kGoodStudy) + "points = 1\n").string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("natural_frequencies.points = 1 is out of range; valid: 2..100000"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("natural_frequencies.points': parameter 'points' = '1' is out of range; valid: [2, 100000]"), std::string::npos) << r.err;
   r = runCli(base + " -c " + writeFile("method.ini", std::string(kGoodStudy) + "[search]\nmethod = secant\n").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("unknown search 'secant'; valid: newton, spline"), std::string::npos) << r.err;
   r = runCli(base + " -c " + writeFile("good_study.ini", kGoodStudy).string() + " --set natural_frequencies.f_max_hz=abc");
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("--set natural_frequencies.f_max_hz = 'abc' is not a finite real number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--set natural_frequencies.f_max_hz: parameter 'f_max_hz' = 'abc' is not a finite real number"), std::string::npos) << r.err;
 }

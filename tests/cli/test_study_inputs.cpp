@@ -171,7 +171,7 @@ TEST(StudyKeys, SectionsOfAnalysesNotRunAreNotedNotErrors) {
 TEST(StudyKeys, TyposInSectionsThatRunOrOfNoAnalysisStayErrors) {
   const std::string jeffcott = bundled("jeffcott");
   std::string e = errorOf(jeffcott, "", {"analysis.run=natural_frequencies", "natural_frequencies.f_maxhz=3"});
-  EXPECT_NE(e.find("unknown study key 'natural_frequencies.f_maxhz'; keys read in this section:"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown study key 'natural_frequencies.f_maxhz'; keys of this section:"), std::string::npos) << e;
   e = errorOf(jeffcott, "", {"analysis.run=natural_frequencies", "natural_frequency.points=5"});
   EXPECT_NE(e.find("unknown study key 'natural_frequency.points'; no analysis or plugin of this run reads "
                    "[natural_frequency]"), std::string::npos) << e;

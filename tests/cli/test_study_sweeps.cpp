@@ -11,8 +11,8 @@
 
 #include "Settings.hpp"
 #include "Study.hpp"
-#include "Sweep.hpp"
 #include "TestSupport.hpp"
+#include "whirl/rotor/Sweep.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace fs = std::filesystem;
@@ -77,23 +77,30 @@ Settings settingsOf(const std::string& ini) {
   return s;
 }
 
+/// The window of section [a] of `ini`, its keys validated as an analysis declares them.
+whirl::Sweep sweepOf(const std::string& ini, whirl::SweepAxis axis, const whirl::SweepDefaults& d) {
+  const Settings s = settingsOf(ini);
+  whirl::ParamSchema schema;
+  whirl::declareSweep(schema, axis, d);
+  return whirl::readSweep(schema.validate(s.section("a"), whirl::Units(), "study [a]"), "a", axis, d);
+}
+
 }  // namespace
 
 TEST(Sweep, SingleWindowIsTheClassicGrid) {
-  Settings s = settingsOf("[a]\nrpm_min = 1000\nrpm_max = 8000\npoints = 5\n");
-  const Sweep sw = readSweep(s, "a", SweepAxis::Speed, {40, "geometric", -1.0, "points", "spacing"});
+  const whirl::Sweep sw = sweepOf("[a]\nrpm_min = 1000\nrpm_max = 8000\npoints = 5\n", whirl::SweepAxis::Speed,
+                                  {40, "geometric", -1.0, "points", "spacing"});
   ASSERT_EQ(sw.groups.size(), 1u);
   const auto p = sw.points();
   const auto ref = whirl::makeGrid(whirl::rpmToRadPerSec(1000), whirl::rpmToRadPerSec(8000), 5, whirl::GridSpacing::Geometric);
   ASSERT_EQ(p.size(), ref.size());
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_DOUBLE_EQ(p[i], ref[i]);
-  EXPECT_NO_THROW(s.checkAllUsed());
 }
 
 TEST(Sweep, GroupsAreGeometricWithinEachGroupAndMergedInOrder) {
   // seed Sec. 3.7: x_i = x_lo r^(i-1), r = (x_hi/x_lo)^(1/(n-1)); overlapping groups share points once
-  Settings s = settingsOf("[a]\nfrequency_groups_hz = 90:110:3, 10:40:4, 100:120:3\n");
-  const Sweep sw = readSweep(s, "a", SweepAxis::Frequency, {40, "geometric", 1.0, "points", "spacing"});
+  const whirl::Sweep sw = sweepOf("[a]\nfrequency_groups_hz = 90:110:3, 10:40:4, 100:120:3\n", whirl::SweepAxis::Frequency,
+                                  {40, "geometric", 1.0, "points", "spacing"});
   ASSERT_EQ(sw.groups.size(), 3u);
   const double hz = whirl::hzToRadPerSec(1.0);
   const auto g2 = sw.grid(1);
@@ -108,9 +115,8 @@ TEST(Sweep, GroupsAreGeometricWithinEachGroupAndMergedInOrder) {
 
 TEST(Sweep, MalformedGroupsAreNamed) {
   auto err = [](const std::string& ini) {
-    Settings s = settingsOf(ini);
     try {
-      readSweep(s, "a", SweepAxis::Speed, {40, "geometric", -1.0, "points", "spacing"});
+      sweepOf(ini, whirl::SweepAxis::Speed, {40, "geometric", -1.0, "points", "spacing"});
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -126,29 +132,14 @@ TEST(Sweep, MalformedGroupsAreNamed) {
   EXPECT_NE(err("[a]\nrpm_max = 5000\n").find("missing key 'a.rpm_min'"), std::string::npos);
 }
 
-TEST(Settings, InstanceReadsItsSectionOverSharedDefaults) {
+TEST(Settings, SectionsAreRawParametersWithTheirOrigin) {
   Settings s = settingsOf("[u]\nx = 1\ny = 2\n[u@b]\ny = 3\nz = 4\n");
-  s.beginInstance("u", "u@b");
-  EXPECT_EQ(s.real("u.x", 0), 1.0);
-  EXPECT_EQ(s.real("u.y", 0), 3.0);
-  EXPECT_TRUE(s.has("u.z"));
-  s.endInstance();
-  EXPECT_EQ(s.real("u.y", 0), 2.0);
-  EXPECT_FALSE(s.has("u.z"));
-  try {
-    s.checkAllUsed();
-    ADD_FAILURE() << "u@b.z was never read";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("'u@b.z'"), std::string::npos) << e.what();
-  }
-  // plugin parameters of a section: the instance's values over the shared ones
-  s.beginInstance("u", "u@b");
   const auto raw = s.section("u", {"x"});
-  s.endInstance();
-  EXPECT_EQ(raw.at("y").text, "3");
-  EXPECT_EQ(raw.at("z").text, "4");
   EXPECT_EQ(raw.count("x"), 0u);
-  EXPECT_NO_THROW(s.checkAllUsed());
+  EXPECT_EQ(raw.at("y").text, "2");
+  EXPECT_NE(raw.at("y").origin.find("key 'u.y'"), std::string::npos) << raw.at("y").origin;
+  EXPECT_EQ(s.section("u@b").at("z").text, "4");
+  EXPECT_EQ(s.sections(), (std::vector<std::string>{"u", "u@b"}));
 }
 
 TEST(StudyGroups, NaturalFrequencyGroupsEqualSeparateWindows) {

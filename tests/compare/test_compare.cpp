@@ -179,7 +179,7 @@ TEST(Compare, UnknownPluginAndUnknownAnalysisKey) {
   EXPECT_NE(r.err.find("unknown search plugin 'bisection'; valid: newton, spline"), std::string::npos) << r.err;
   r = compare({model, "--vary", "natural_frequencies.pointz=10,20", "-o", outputDir("bad_study_key")});
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("unknown study key 'natural_frequencies.pointz'; keys read in this section:"), std::string::npos)
+  EXPECT_NE(r.err.find("unknown study key 'natural_frequencies.pointz'; keys of this section:"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("natural_frequencies.points"), std::string::npos) << r.err;
   r = compare({model, "--vary", "critical_speeds.points=10,20", "-o", outputDir("bad_section")});

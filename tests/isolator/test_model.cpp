@@ -5,7 +5,7 @@
 #include "whirl/isolator/BaseInput.hpp"
 #include "whirl/isolator/BasePsd.hpp"
 #include "whirl/isolator/SixDofMatrices.hpp"
-#include "whirl/io/TimeHistoryReader.hpp"
+#include "whirl/isolator/TimeHistoryReader.hpp"
 
 using namespace whirl;
 using namespace whirl::isolator;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "IsolatorStudy.hpp"
+#include "Study.hpp"
 #include "IsolatorTestSupport.hpp"
 #include "TestSupport.hpp"
 
@@ -87,7 +87,7 @@ TEST(IsolatorStudy, ReportUnitsAndDampingOverride) {
   RunOptions o = options("si", {"analysis.run=modes, sine, static", "damping.ratio=0.05"});
   o.output_units = "si";
   o.overrides.push_back("output.histories=false");
-  const RunRecord r = runIsolatorStudy(whirl::test::registry(), o, report);
+  const RunRecord r = runStudy(whirl::test::registry(), o, report);
   const auto& st = table(r, "static");
   EXPECT_EQ(st.columns[1].unit, "m");
   EXPECT_NEAR(cell(st, 1, 1), 0.594502 * kInch, 1e-6 * kInch);
@@ -101,10 +101,10 @@ TEST(IsolatorStudy, BadStudyInputIsAClearError) {
   std::ostringstream report;
   auto run = [&](std::vector<std::string> sets) {
     RunOptions o = options("bad", std::move(sets));
-    runIsolatorStudy(whirl::test::registry(), o, report);
+    runStudy(whirl::test::registry(), o, report);
   };
-  expectError<InputError>([&] { run({"analysis.run=modes, fft"}); }, {"analysis.run", "fft", "valid: modes"});
-  expectError<InputError>([&] { run({"sine.amplitude=2"}); }, {"unknown parameter 'amplitude'", "valid: axis, amplitude_g"});
+  expectError<InputError>([&] { run({"analysis.run=modes, fft"}); }, {"analysis.run", "fft", "valid: arbitrary, half_sine, modes"});
+  expectError<InputError>([&] { run({"sine.amplitude=2"}); }, {"unknown study key 'sine.amplitude'", "sine.axis, sine.amplitude_g"});
   expectError<InputError>([&] { run({"sine.axis=w"}); }, {"sine.axis", "'w'", "valid: x, y, z"});
   expectError<InputError>([&] { run({"analysis.run=random", "random.psd=20, 0.01, 10, 0.04"}); },
                           {"random.psd", "frequencies must increase strictly"});

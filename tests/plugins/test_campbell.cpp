@@ -17,8 +17,8 @@ TEST(Campbell, CrossingCurvesKeepTheirIdentityAndMatchTheClosedForm) {
   RotorModel model = test::uniformShaft(L, d, 2, E);
   for (auto& s : model.segments) s.mass_outer_diameter = 0.0;  // massless shaft
   model.bodies.push_back(RigidBody{"disk", 1, m, Ip, Jt, 0.0});
-  model.bearings.push_back(BearingSpec{"left", 0, "linear", test::params({{"k", std::to_string(k)}}), "test"});
-  model.bearings.push_back(BearingSpec{"right", 2, "linear", test::params({{"k", std::to_string(k)}}), "test"});
+  model.bearings.push_back(BearingSpec{"left", 0, "linear", test::params({{"k", std::to_string(k)}}), "test", {}, std::nullopt});
+  model.bearings.push_back(BearingSpec{"right", 2, "linear", test::params({{"k", std::to_string(k)}}), "test", {}, std::nullopt});
   const auto bearings = test::makeBearings(model);
   auto el = test::element("euler_distributed", test::params({{"rotary_correction", "false"}}));
   // closed form: bouncing sqrt(k_eff/m) at any speed; conical -nu^2 Jt + s nu Omega Ip + k_theta = 0

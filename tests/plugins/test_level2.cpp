@@ -36,7 +36,7 @@ std::vector<double> direct(RotorModel m, const std::vector<std::pair<int, const 
   std::vector<const BearingImpedance*> view;
   m.nominal_springs.clear();
   for (const auto& [st, b] : brg) {
-    m.bearings.push_back(BearingSpec{"b", st, "linear", {}, "test"});
+    m.bearings.push_back(BearingSpec{"b", st, "linear", {}, "test", {}, std::nullopt});
     view.push_back(b);
   }
   auto el = test::element("euler_distributed");

@@ -122,8 +122,8 @@ TEST(Pedestal, MassivePedestalLevelTwoFindsTheModesAndNoPole) {
 TEST(Pedestal, MassivePedestalWholeRotorFindsTheModesAndNoPole) {
   const JeffcottOnPedestals cs;
   RotorModel model = cs.model();
-  model.bearings.push_back(BearingSpec{"L", 0, "linear", test::params({{"k", std::to_string(cs.kb)}}), "test"});
-  model.bearings.push_back(BearingSpec{"R", 2, "linear", test::params({{"k", std::to_string(cs.kb)}}), "test"});
+  model.bearings.push_back(BearingSpec{"L", 0, "linear", test::params({{"k", std::to_string(cs.kb)}}), "test", {}, std::nullopt});
+  model.bearings.push_back(BearingSpec{"R", 2, "linear", test::params({{"k", std::to_string(cs.kb)}}), "test", {}, std::nullopt});
   const auto b = cs.bearing();
   const PedestalBearing pb(*b, cs.pedestal());
   auto el = test::element("euler_distributed", test::params({{"rotary_correction", "false"}}));

@@ -11,7 +11,7 @@ using whirl::test::kPi;
 
 namespace {
 BearingSpec bearing(const std::string& name, int station, double k) {
-  return BearingSpec{name, station, "linear", test::params({{"k", std::to_string(k)}}), "test"};
+  return BearingSpec{name, station, "linear", test::params({{"k", std::to_string(k)}}), "test", {}, std::nullopt};
 }
 }  // namespace
 
@@ -66,8 +66,7 @@ TEST(StaticLoads, ThreeBearingContinuousBeamIsSolvedNotRefused) {
 TEST(StaticLoads, MisalignmentAndMissingStiffness) {
   RotorModel m = test::uniformShaft(1.0, 0.05, 2);
   m.bearings = {bearing("A", 0, 1e7), bearing("B", 1, 1e7), bearing("C", 2, 1e7)};
-  m.bearing_statics.resize(3);
-  m.bearing_statics[1].misalignment_y = 1e-4;  // middle bearing 0.1 mm off in y: pure y loads
+  m.bearings[1].statics.misalignment_y = 1e-4;  // middle bearing 0.1 mm off in y: pure y loads
   auto brg = test::makeBearings(m);
   const StaticLoadResult r = staticLoads(m, brg.view);
   EXPECT_NEAR(r.bearings[0].load_y + r.bearings[1].load_y + r.bearings[2].load_y, 0.0, 1e-9);

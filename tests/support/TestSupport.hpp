@@ -9,13 +9,15 @@
 #include "whirl/rotor/LateralModes.hpp"
 #include "whirl/rotor/RotorModel.hpp"
 #include "whirl/plugin/Registry.hpp"
+#include "whirl/study/Study.hpp"
 
 namespace whirl::test {
 
-/// The registry with every plugin of the build loaded (WHIRL_PLUGIN_PATH may add more).
+/// The registry with the built-in analyses and every plugin of the build loaded.
 inline Registry& registry() {
   static Registry* r = [] {
     auto* reg = new Registry();  // intentionally never destroyed: plugins stay loaded
+    registerBuiltInAnalyses(*reg);
     reg->loadDirectory(WHIRL_TEST_PLUGIN_DIR);
     return reg;
   }();

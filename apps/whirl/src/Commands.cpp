@@ -41,14 +41,7 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void loadPlugins(Registry& registry, const std::vector<std::string>& dirs) {
-  std::vector<fs::path> extra;
-  for (const auto& d : dirs) {
-    if (!fs::is_directory(d)) throw InputError("--plugin-dir '" + d + "' is not a directory");
-    extra.emplace_back(d);
-  }
-  for (const auto& dir : pluginSearchPath(extra)) registry.loadDirectory(dir);
-}
+void loadPlugins(Registry& registry, const std::vector<std::string>& dirs) { loadRegistry(registry, dirs); }
 
 std::string showDefault(const ParamSpec& s) {
   if (!s.default_value) return "(unset)";
@@ -78,6 +71,7 @@ std::string showRange(const ParamSpec& s) {
 int listPlugins(const Registry& registry, std::ostream& out) {
   std::string kind;
   for (const auto& p : registry.list()) {
+    if (p.kind == "analysis") continue;  // whirl analyses lists them
     if (p.kind != kind) {
       kind = p.kind;
       out << (out.tellp() > 0 ? "\n" : "") << "[" << kind << "]\n";
@@ -89,7 +83,7 @@ int listPlugins(const Registry& registry, std::ostream& out) {
           << " " << showRange(s) << "\n      " << s.description << "\n" << std::right;
     }
   }
-  if (registry.list().empty()) out << "(no plugins found on the search path)\n";
+  if (kind.empty()) out << "(no plugins found on the search path)\n";
   return 0;
 }
 

@@ -12,9 +12,11 @@
 /// a clock read; cheap enough to call once per sweep point.
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <ostream>
 #include <string>
 
+#include "whirl/analysis/Analysis.hpp"
 #include "whirl/core/ProgressCallback.hpp"
 
 namespace whirl::app {
@@ -52,6 +54,19 @@ class Progress {
   Clock::time_point start_, next_draw_;
   bool drawn_ = false;
   std::size_t drawn_width_ = 0;
+};
+
+/// The library's Progress (whirl/analysis/Analysis.hpp) as terminal bars: one bar per task.
+class TerminalProgress final : public whirl::Progress {
+ public:
+  void begin(const std::string& label, std::size_t total) override { bar_ = std::make_unique<app::Progress>(label, total); }
+  void update(std::size_t done, std::size_t total) override {
+    if (bar_) bar_->update(done, total);
+  }
+  void end() override { bar_.reset(); }
+
+ private:
+  std::unique_ptr<app::Progress> bar_;
 };
 
 }  // namespace whirl::app

@@ -1,23 +1,19 @@
 #pragma once
 /// @file Study.hpp
-/// `whirl run`: a model file plus a study (INI settings and --set overrides) -> analyses,
-/// a report on a stream, and CSV + JSON results in an output folder.
+/// `whirl run`: a study of the library (whirl/study/Study.hpp) run with its report printed as
+/// it goes and its results written (CSV + JSON) into the output folder.
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "ResultTable.hpp"
 #include "whirl/plugin/Registry.hpp"
+#include "whirl/study/Study.hpp"
 
 namespace whirl::app {
 
-struct RunOptions {
-  std::string model_path;
-  std::string study_path;              ///< empty: study.ini beside the model, if any
-  std::vector<std::string> overrides;  ///< "section.key=value"
-  std::string output_dir = "whirl-out";
-  std::string output_units;            ///< "us" | "si" | "" (the model's)
-  bool validate_only = false;          ///< read and check everything, run nothing, write nothing
+struct RunOptions : whirl::StudyOptions {
+  bool validate_only = false;  ///< read and check everything, run nothing, write nothing
 };
 
 /// Runs every requested analysis. Throws InputError / NumericalError.

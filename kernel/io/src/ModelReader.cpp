@@ -284,7 +284,7 @@ RotorModel parse(const toml::table& root, const std::string& file) {
         st.k_theta = u.toSI(Quantity::AngularStiffness, r.nonNegative("static_k_theta", 0.0));
       st.misalignment_x = u.toSI(Quantity::Length, r.number("misalignment_x", 0.0));
       st.misalignment_y = u.toSI(Quantity::Length, r.number("misalignment_y", 0.0));
-      m.bearing_statics.push_back(st);
+      b.statics = st;
       std::optional<PedestalProperties> ped;
       for (const char* key : {"pedestal_mass", "pedestal_k", "pedestal_b", "pedestal_inertia", "pedestal_k_theta",
                               "pedestal_b_theta"})
@@ -297,7 +297,7 @@ RotorModel parse(const toml::table& root, const std::string& file) {
         ped->k_theta = u.toSI(Quantity::AngularStiffness, r.nonNegative("pedestal_k_theta", 0.0));
         ped->b_theta = u.toSI(Quantity::AngularDamping, r.nonNegative("pedestal_b_theta", 0.0));
       }
-      m.bearing_pedestals.push_back(ped);
+      b.pedestal = ped;
       b.params = r.rest();
       m.bearings.push_back(b);
     }

@@ -173,7 +173,11 @@ DampedModeRun dampedModes(const LevelTwo& l2, const ElementTransfer& element, co
 // ----------------------------------------------------------------------------------------
 
 void checkLoads(const LevelOne& l1, const std::vector<LateralLoad>& loads, const std::string& context) {
-  const auto& d = l1.dofs();
+  checkLoads(l1.model(), loads, context);
+}
+
+void checkLoads(const RotorModel& model, const std::vector<LateralLoad>& loads, const std::string& context) {
+  const auto d = lateralActionDofs(model);
   for (const auto& l : loads) {
     if (dofIndex(d, l.station, l.moment) >= 0) continue;
     std::string valid;

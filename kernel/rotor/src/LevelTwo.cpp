@@ -39,6 +39,26 @@ double anisotropy(const BearingCoefficients& c, double nu) {
   return std::max(blockAnisotropy(c.K, c.B, nu), blockAnisotropy(c.K_angular, c.B_angular, nu));
 }
 
+void checkLevelTwoInputs(const RotorModel& model, const std::vector<BearingPlacement>& bearings) {
+  const auto dofs = lateralActionDofs(model);
+  if (dofs.empty())
+    throw InputError(model.source + ": Level I needs at least one action station with lateral force "
+                     "or moment capability ([[action]] capability = [\"force\"])");
+  auto has = [&](int station, bool slope) {
+    for (const auto& d : dofs)
+      if (d.station == station && d.slope == slope) return true;
+    return false;
+  };
+  for (const auto& b : bearings) {
+    if (!has(b.station, false))
+      throw InputError("bearing '" + b.name + "' at station " + std::to_string(b.station + 1) +
+                       ": Level II bearings must sit at an action station with lateral force capability");
+    if (b.bearing->hasAngularCoefficients() && !has(b.station, true))
+      throw InputError("bearing '" + b.name + "' at station " + std::to_string(b.station + 1) +
+                       " has angular coefficients but the action station has no lateral moment capability");
+  }
+}
+
 LevelTwo::LevelTwo(const LevelOne& level_one, std::vector<BearingPlacement> bearings)
     : level1_(level_one), bearings_(std::move(bearings)) {
   const auto& dofs = level1_.dofs();

@@ -1,5 +1,7 @@
 #include "whirl/rotor/Pedestal.hpp"
 
+#include "whirl/core/NumberText.hpp"
+
 #include <Eigen/LU>
 
 #include "whirl/core/Error.hpp"
@@ -65,6 +67,22 @@ const BearingImpedance& countedStiffnessSource(const BearingImpedance& bearing, 
   const bool pedestal_dof = pb && !pedestalClampedBlocks(bearing, spin_a, nu_a).empty() &&
                             !pedestalClampedBlocks(bearing, spin_b, nu_b).empty();
   return pedestal_dof ? pb->bearing() : bearing;
+}
+
+std::string describePedestal(const PedestalProperties& pedestal, const Units& shown) {
+  std::string out = " on a pedestal:";
+  const auto put = [&](const char* key, Quantity q, double si) {
+    out += std::string(" ") + key + "=" + significant(shown.fromSI(q, si), 6) + " " + shown.label(q);
+  };
+  put("pedestal_mass", Quantity::Mass, pedestal.mass);
+  put("pedestal_k", Quantity::Stiffness, pedestal.k);
+  put("pedestal_b", Quantity::Damping, pedestal.b);
+  if (pedestal.inertia != 0.0 || pedestal.k_theta != 0.0 || pedestal.b_theta != 0.0) {
+    put("pedestal_inertia", Quantity::Inertia, pedestal.inertia);
+    put("pedestal_k_theta", Quantity::AngularStiffness, pedestal.k_theta);
+    put("pedestal_b_theta", Quantity::AngularDamping, pedestal.b_theta);
+  }
+  return out;
 }
 
 }  // namespace whirl

@@ -56,7 +56,7 @@ StaticLoadResult staticLoads(const RotorModel& model, const std::vector<const Be
   std::vector<double> klin(bearings.size()), kang(bearings.size());
   for (std::size_t b = 0; b < bearings.size(); ++b) {
     const auto& spec = model.bearings[b];
-    const BearingStatic st = b < model.bearing_statics.size() ? model.bearing_statics[b] : BearingStatic{};
+    const BearingStatic& st = model.bearings[b].statics;
     // the bearing is evaluated at rest only for a stiffness its static data do not give
     // (a fluid-film bearing cannot be evaluated at standstill)
     if (!st.k || !st.k_theta) {
@@ -100,7 +100,7 @@ StaticLoadResult staticLoads(const RotorModel& model, const std::vector<const Be
   }
   for (std::size_t b = 0; b < bearings.size(); ++b) {
     const auto& spec = model.bearings[b];
-    const BearingStatic st = b < model.bearing_statics.size() ? model.bearing_statics[b] : BearingStatic{};
+    const BearingStatic& st = model.bearings[b].statics;
     StaticBearingLoad l;
     l.name = spec.name;
     l.station = spec.station;

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <map>
 
-#include "../BearingRevision.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/io/ModelReader.hpp"
+#include "whirl/rotor/RotorSystem.hpp"
 
 namespace whirl::deck {
 
@@ -24,27 +24,24 @@ std::vector<WhirlSource> whirlSources(std::vector<LoadedPart>& parts, const Regi
     s.model = &p.model;
     s.study = &p.study;
     s.study_name = p.study_name;
-    std::vector<const BearingImpedance*> view;
-    for (const auto& b : p.model.bearings) {
-      p.bearings.push_back(registry.make<BearingImpedance>(b.model, b.params, p.model.units, b.origin + ": bearing '" + b.name + "'"));
-      s.bearings.push_back(p.bearings.back()->coefficients(0.0, 0.0));
-      view.push_back(p.bearings.back().get());
-    }
+    p.system = std::make_unique<RotorSystem>(registry, p.model, RotorSystemSettings{});
+    for (const auto* b : p.system->bearings()) s.bearings.push_back(b->coefficients(0.0, 0.0));
     LoadedPart* part = &p;
-    s.level2 = [part, view, &registry](const std::string& entry) {
+    s.level2 = [part](const std::string& entry) {
       for (const auto& [key, text] : part->study.values())
         if (key.find(".bearing.") != std::string::npos && text.find("model=") != std::string::npos &&
             text.find("model=linear") == std::string::npos)
           throw InputError(part->study_name + ": " + key + " = " + text +
                            ": a deck carries constant bearing coefficients only; valid: model=linear (or no model=)");
       // the shared [name] revisions, then the instance's [name@label] ones
-      std::map<std::string, std::string> described;
-      const std::string base = entry.substr(0, entry.find('@'));
-      auto shared = app::reviseBearings(registry, part->model, view, part->study, base, base, described);
-      auto own = entry == base ? shared
-                               : app::reviseBearings(registry, part->model, shared->view, part->study, entry, entry, described);
+      std::map<std::string, RawParam> revisions;
+      const auto [base, label] = splitInstance(entry);
+      for (const std::string& sec : {base, entry})
+        for (const auto& [key, raw] : part->study.section(sec))
+          if (key.rfind("bearing.", 0) == 0) revisions[key.substr(8)] = raw;
+      const auto set = part->system->bearingSet(revisions, entry);
       std::vector<BearingCoefficients> c;
-      for (const auto* b : own->view) c.push_back(b->coefficients(0.0, 0.0));
+      for (const auto* b : set->view) c.push_back(b->coefficients(0.0, 0.0));
       return c;
     };
     out.push_back(s);

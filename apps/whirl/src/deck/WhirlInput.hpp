@@ -10,6 +10,7 @@
 #include "../Settings.hpp"
 #include "WhirlToDeck.hpp"
 #include "whirl/plugin/Registry.hpp"
+#include "whirl/rotor/RotorSystem.hpp"
 
 namespace whirl::deck {
 
@@ -17,7 +18,7 @@ struct LoadedPart {
   RotorModel model;
   app::Settings study;
   std::string study_name;
-  std::vector<std::unique_ptr<BearingImpedance>> bearings;
+  std::unique_ptr<RotorSystem> system;  ///< the model's bearings and their Level-II revisions
 };
 
 /// Reads a model file and its study (with `--set` overrides). InputError if either is bad.

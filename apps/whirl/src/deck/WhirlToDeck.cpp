@@ -36,8 +36,8 @@ Deck rotorCards(const RotorModel& m, const std::string& name) {
   auto refuse = [&](const std::string& what) { throw InputError(where + ": " + what + " cannot be written as a deck"); };
   if (!m.constraints.empty()) refuse("[[constraint]] (a deck has no ideal constraints)");
   if (!m.torsional_springs.empty()) refuse("[[torsional_spring]] (a deck has no torsional springs to ground)");
-  for (const auto& p : m.bearing_pedestals)
-    if (p) refuse("a bearing pedestal (pedestal_* keys)");
+  for (const auto& b : m.bearings)
+    if (b.pedestal) refuse("a bearing pedestal (pedestal_* keys)");
   Deck d;
   d.title = m.name;
   if (d.title.size() > 64) refuse("[model] name longer than the 64 columns of the Card 2 title ('" + m.name + "')");
@@ -68,8 +68,8 @@ Deck rotorCards(const RotorModel& m, const std::string& name) {
     BearingCard c;
     c.index = int(i + 1);
     c.station = m.bearings[i].station + 1;
-    if (i < m.bearing_statics.size()) {
-      const BearingStatic& st = m.bearing_statics[i];
+    {
+      const BearingStatic& st = m.bearings[i].statics;
       c.misalignment = {fromSI(Quantity::Length, st.misalignment_x), fromSI(Quantity::Length, st.misalignment_y)};
       const double k = st.k ? fromSI(Quantity::Stiffness, *st.k) : 0.0, t = st.k_theta ? fromSI(Quantity::AngularStiffness, *st.k_theta) : 0.0;
       c.static_k = {k, k};  // unset: 0 on the card

@@ -10,7 +10,7 @@
 namespace whirl {
 
 std::string ColumnUnit::label(const Units& units) const {
-  return quantity ? units.label(*quantity) + text : text;
+  return quantity ? prefix + units.label(*quantity) + text : text;
 }
 
 namespace {
@@ -36,6 +36,33 @@ bool TableSpec::names(const std::string& table_name) const {
          table_name.compare(table_name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+TableSpecPtr declareTable(std::string name, std::string title, std::vector<ColumnSpec> columns, TableOutput output,
+                          CompareRows compare) {
+  auto t = std::make_shared<TableSpec>();
+  t->name = std::move(name);
+  t->title = std::move(title);
+  t->columns = std::move(columns);
+  t->output = output;
+  t->compare = compare;
+  return t;
+}
+
+ColumnSpec keyColumn(std::string name, ColumnUnit unit, int precision) {
+  return ColumnSpec{std::move(name), std::move(unit), precision, ColumnRole::Key, false, false, false};
+}
+ColumnSpec modeColumn(std::string name) {
+  return ColumnSpec{std::move(name), ColumnUnit::fixed(""), 6, ColumnRole::Mode, false, false, false};
+}
+ColumnSpec methodColumn(std::string name) {
+  return ColumnSpec{std::move(name), ColumnUnit::fixed(""), 6, ColumnRole::Method, false, false, false};
+}
+ColumnSpec valueColumn(std::string name, ColumnUnit unit, int precision, bool tracked) {
+  return ColumnSpec{std::move(name), std::move(unit), precision, ColumnRole::Value, tracked, false, false};
+}
+ColumnSpec infoColumn(std::string name, ColumnUnit unit, int precision) {
+  return ColumnSpec{std::move(name), std::move(unit), precision, ColumnRole::Info, false, false, false};
+}
+
 int Table::column(int spec_column) const {
   for (std::size_t c = 0; c < columns.size(); ++c)
     if (columns[c].spec == spec_column) return int(c);
@@ -59,7 +86,7 @@ Table makeTable(const TableSpecPtr& spec, const Units& units, const std::map<std
     const ColumnSpec& cs = spec->columns[c];
     if (cs.repeated) continue;
     if (cs.optional && std::find(include.begin(), include.end(), int(c)) == include.end()) continue;
-    t.columns.push_back(Column{cs.name, cs.unit.label(units), cs.precision, int(c)});
+    t.columns.push_back(Column{fill(cs.name, fields), cs.unit.label(units), cs.precision, int(c)});
   }
   return t;
 }

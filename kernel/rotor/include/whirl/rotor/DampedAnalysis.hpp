@@ -135,6 +135,8 @@ struct Unbalance {
 /// Checks every load against the action stations (force loads need force capability, moments
 /// moment capability); InputError naming the station and the valid ones otherwise.
 WHIRL_API void checkLoads(const LevelOne& l1, const std::vector<LateralLoad>& loads, const std::string& context);
+/// The same from the model's action stations (no Level I needed).
+WHIRL_API void checkLoads(const RotorModel& model, const std::vector<LateralLoad>& loads, const std::string& context);
 
 /// Unbalance forces at spin Omega: F_+ = m e Omega^2 e^{i phase}, F_- = 0.
 WHIRL_API std::vector<LateralLoad> unbalanceLoads(const std::vector<Unbalance>& u, double spin);

@@ -25,6 +25,12 @@ struct BearingPlacement {
   const BearingImpedance* bearing = nullptr;
 };
 
+/// What LevelOne and LevelTwo check of a model and Level-II placements, without building Level
+/// I: the model has a lateral action DOF, and every placement sits at an action station with
+/// force capability (and moment capability if its bearing declares angular coefficients).
+/// InputError naming the bearing otherwise.
+WHIRL_API void checkLevelTwoInputs(const RotorModel& model, const std::vector<BearingPlacement>& bearings);
+
 /// The seed's anisotropy measure of one bearing (spec Sec. 6.4, per coefficient type and
 /// with damping scaled by nu so that K and nu*B are compared in the same unit).
 WHIRL_API double anisotropy(const BearingCoefficients& c, double nu);

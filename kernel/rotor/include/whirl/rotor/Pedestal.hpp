@@ -5,9 +5,11 @@
 /// combine to Z_eff = Z_b (Z_b + Z_p)^-1 Z_p = (Z_b^-1 + Z_p^-1)^-1, returned as
 /// frequency-dependent coefficients K = Re Z_eff, B = Im Z_eff / nu.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "whirl/bearing/BearingImpedance.hpp"
+#include "whirl/core/Units.hpp"
 
 namespace whirl {
 
@@ -59,5 +61,9 @@ WHIRL_API std::vector<Matrix2d> pedestalClampedBlocks(const BearingImpedance& be
 /// term) the bearing on the pedestal, else `bearing` itself.
 WHIRL_API const BearingImpedance& countedStiffnessSource(const BearingImpedance& bearing, double spin_a,
                                                          double nu_a, double spin_b, double nu_b);
+
+/// " on a pedestal: pedestal_mass=22.0462 lb pedestal_k=571015 lbf/in pedestal_b=0 lbf*s/in" in
+/// `shown` units (the model file's key names); the angular terms only when one is not zero.
+WHIRL_API std::string describePedestal(const PedestalProperties& pedestal, const Units& shown);
 
 }  // namespace whirl

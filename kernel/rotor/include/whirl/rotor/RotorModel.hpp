@@ -44,16 +44,6 @@ struct RigidBody {
   double cg_offset = 0.0;   ///< axial CG offset Delta, + toward higher z [m]
 };
 
-/// A bearing at a station; its model is a BearingImpedance plugin key with raw parameters
-/// (converted to SI when the plugin is created).
-struct BearingSpec {
-  std::string name;
-  int station = 0;
-  std::string model;
-  RawParams params;
-  std::string origin;  ///< "file:line" of the bearing's table
-};
-
 /// Static data of a bearing for the static load distribution (spec Sec. 11).
 struct BearingStatic {
   std::optional<double> k;        ///< static lineal stiffness [N/m]; unset: the model's Kxx at rest
@@ -61,6 +51,19 @@ struct BearingStatic {
   double misalignment_x = 0.0;    ///< bearing offset along x (vertical) [m]
   double misalignment_y = 0.0;    ///< bearing offset along y [m]
 };
+
+/// A bearing at a station: its model is a BearingImpedance plugin key with raw parameters
+/// (converted to SI when the plugin is created), its static data and its pedestal.
+struct BearingSpec {
+  std::string name;
+  int station = 0;
+  std::string model;
+  RawParams params;
+  std::string origin;  ///< "file:line" of the bearing's table
+  BearingStatic statics;                         ///< its data for the static load distribution
+  std::optional<PedestalProperties> pedestal;    ///< the pedestal it sits on (pedestal_* keys), if any
+};
+
 
 /// A Level-I nominal isotropic, undamped spring at a station (spec Sec. 3.5): part of the
 /// rotor whose impedance Level I computes; Level II replaces it by actual bearings.
@@ -101,9 +104,6 @@ class WHIRL_API RotorModel {
   std::vector<Segment> segments;
   std::vector<RigidBody> bodies;
   std::vector<BearingSpec> bearings;
-  std::vector<BearingStatic> bearing_statics;  ///< per bearing (missing entries: defaults)
-  /// per bearing: its pedestal, if it sits on one (pedestal_* keys; missing entries: none)
-  std::vector<std::optional<PedestalProperties>> bearing_pedestals;
   std::vector<NominalSpring> nominal_springs;
   std::vector<Constraint> constraints;
   std::vector<ActionStation> actions;

@@ -30,7 +30,7 @@ struct StaticLoadResult {
   double cg = 0.0;      ///< axial CG position [m]
 };
 
-/// @param bearings one implementation per model bearing; model.bearing_statics gives the
+/// @param bearings one implementation per model bearing; each model bearing's `statics` gives the
 ///        static stiffness and misalignment (unset stiffness: Kxx and K_angular xx at rest;
 ///        a bearing is evaluated only then, and may be null when its static data give both).
 WHIRL_API StaticLoadResult staticLoads(const RotorModel& model, const std::vector<const BearingImpedance*>& bearings);

@@ -9,7 +9,7 @@
 /// - The factory receives the analysis' study section, validated against its schema (an
 ///   instance NAME@LABEL: its own section over the shared [NAME] one) and keeps it. It may
 ///   throw InputError for combinations the schema cannot express (both forms of a window).
-/// - `prepare` checks the settings against the system (station numbers, action stations,
+/// - `prepare` (told which analysis.run entry it is) checks the settings against the system (station numbers, action stations,
 ///   loads) and asks the system for what `run` will need (the frequency range of Level I,
 ///   revised bearings). It throws InputError naming the key and the valid values; it runs no
 ///   analysis. Every analysis of a study is prepared before any runs, so a bad key fails fast.
@@ -89,7 +89,8 @@ class WHIRL_API ProgressTask {
 class WHIRL_API Analysis {
  public:
   virtual ~Analysis();
-  virtual void prepare(AnalysisSystem& system) = 0;
+  /// @param instance the entry of analysis.run this is ("name" or "name@label"), for messages
+  virtual void prepare(AnalysisSystem& system, const std::string& instance) = 0;
   virtual Results run(const AnalysisSystem& system, Progress& progress) const = 0;
 };
 

@@ -25,10 +25,13 @@ namespace whirl {
 /// "" for text and counts).
 struct WHIRL_API ColumnUnit {
   std::optional<Quantity> quantity;
-  std::string text;  ///< the fixed label, or the suffix after the quantity's label
+  std::string text;    ///< the fixed label, or the suffix after the quantity's label
+  std::string prefix;  ///< before the quantity's label ("rad/(" for a twist per torque)
 
-  static ColumnUnit of(Quantity q, std::string suffix = "") { return {q, std::move(suffix)}; }
-  static ColumnUnit fixed(std::string label) { return {std::nullopt, std::move(label)}; }
+  static ColumnUnit of(Quantity q, std::string suffix = "", std::string prefix = "") {
+    return {q, std::move(suffix), std::move(prefix)};
+  }
+  static ColumnUnit fixed(std::string label) { return {std::nullopt, std::move(label), ""}; }
   std::string label(const Units& units) const;
 };
 
@@ -42,7 +45,7 @@ enum class ColumnRole {
 };
 
 struct WHIRL_API ColumnSpec {
-  std::string name;  ///< e.g. "frequency" (a header is "name [unit]")
+  std::string name;  ///< e.g. "frequency" (a header is "name [unit]"); may hold "{field}" parts
   ColumnUnit unit;
   int precision = 6;  ///< significant digits in the text report (CSV and JSON carry 17)
   ColumnRole role = ColumnRole::Value;
@@ -80,6 +83,17 @@ struct WHIRL_API TableSpec {
 
 using TableSpecPtr = std::shared_ptr<const TableSpec>;
 
+/// Declaration helpers: `declareTable("critical_speeds", "Undamped critical speeds", {
+///     keyColumn("order", ColumnUnit::fixed("-")), modeColumn("mode"),
+///     valueColumn("speed", ColumnUnit::fixed("rpm"), 10, true), ...}, TableOutput::Report, CompareRows::Roots)`.
+WHIRL_API TableSpecPtr declareTable(std::string name, std::string title, std::vector<ColumnSpec> columns,
+                                    TableOutput output = TableOutput::Report, CompareRows compare = CompareRows::None);
+WHIRL_API ColumnSpec keyColumn(std::string name, ColumnUnit unit = ColumnUnit::fixed(""), int precision = 6);
+WHIRL_API ColumnSpec modeColumn(std::string name = "mode");
+WHIRL_API ColumnSpec methodColumn(std::string name);
+WHIRL_API ColumnSpec valueColumn(std::string name, ColumnUnit unit, int precision = 6, bool tracked = false);
+WHIRL_API ColumnSpec infoColumn(std::string name, ColumnUnit unit = ColumnUnit::fixed(""), int precision = 6);
+
 /// One column of a table as made: its header and text precision, and the declared column it
 /// is an instance of.
 struct WHIRL_API Column {
@@ -106,8 +120,8 @@ struct WHIRL_API Table {
   TableOutput output() const { return spec ? spec->output : TableOutput::Report; }
 };
 
-/// A table of `spec` in `units`: name and title with their "{field}" parts filled from
-/// `fields`, every column that is neither repeated nor optional; optional columns whose
+/// A table of `spec` in `units`: name, title and column names with their "{field}" parts
+/// filled from `fields`, every column that is neither repeated nor optional; optional columns whose
 /// declared index is in `include` are added too. Repeated columns are added with addColumn.
 WHIRL_API Table makeTable(const TableSpecPtr& spec, const Units& units,
                           const std::map<std::string, std::string>& fields = {},

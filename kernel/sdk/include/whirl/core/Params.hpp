@@ -19,11 +19,14 @@ namespace whirl {
 
 /// Path: a file name; a relative path is resolved against the directory of the file the
 /// value came from (RawParam::base_dir), so model folders can be moved as a whole.
-enum class ParamType { Real, Integer, Boolean, Text, Path };
+/// RealList / TextList: values separated by commas or blanks ("0, 8000", "critical_speeds
+/// natural_frequencies"); a RealList's quantity, range and choices apply to every entry.
+enum class ParamType { Real, Integer, Boolean, Text, Path, RealList, TextList };
 
 WHIRL_API const char* name(ParamType t);
 
-/// Declaration of one parameter.
+/// Declaration of one parameter. A name ending in ".*" declares a family of parameters
+/// ("bearing.*": bearing.B1, bearing.B2, ...), each validated by this declaration.
 struct WHIRL_API ParamSpec {
   std::string name;
   ParamType type = ParamType::Real;
@@ -31,8 +34,12 @@ struct WHIRL_API ParamSpec {
   Quantity quantity = Quantity::Dimensionless;
   double min = -std::numeric_limits<double>::infinity();  ///< allowed range (SI), inclusive
   double max = std::numeric_limits<double>::infinity();
-  std::vector<std::string> choices;  ///< allowed values of a Text parameter (empty: any)
+  std::vector<std::string> choices;  ///< allowed values of a Text parameter or TextList entry (empty: any)
   std::string description;
+
+  bool isPattern() const { return name.size() > 2 && name.compare(name.size() - 2, 2, ".*") == 0; }
+  /// True if `key` is this parameter (or one of its family, for a pattern).
+  bool matches(const std::string& key) const;
 };
 
 /// One raw value as read from a file or the command line.
@@ -46,22 +53,35 @@ using RawParams = std::map<std::string, RawParam>;
 /// Validated values.
 class WHIRL_API ParamSet {
  public:
-  using Value = std::variant<double, long, bool, std::string>;
+  using Value = std::variant<double, long, bool, std::string, std::vector<double>, std::vector<std::string>>;
 
   bool has(const std::string& name) const { return values_.count(name) != 0; }
+  /// True if the value was given (not a schema default).
+  bool given(const std::string& name) const { return given_.count(name) != 0; }
+  /// Where a given value came from ("study.ini: key 'critical_speeds.order'"); "" if not given.
+  std::string origin(const std::string& name) const;
   double real(const std::string& name) const;
   long integer(const std::string& name) const;
   bool boolean(const std::string& name) const;
   const std::string& text(const std::string& name) const;
+  const std::vector<double>& reals(const std::string& name) const;
+  const std::vector<std::string>& words(const std::string& name) const;
   /// real(name) if present, else `fallback`.
   double realOr(const std::string& name, double fallback) const;
 
   void set(const std::string& name, Value v) { values_[name] = std::move(v); }
+  /// A value that was given, with the raw value it came from.
+  void setGiven(const std::string& name, Value v, RawParam raw);
+  /// The raw value a given parameter came from (text, origin, base directory); nullptr if not given.
+  const RawParam* raw(const std::string& name) const;
   const std::map<std::string, Value>& values() const { return values_; }
+  /// The names of a pattern family present ("bearing.*" -> bearing.B1, ...), sorted.
+  std::vector<std::string> family(const std::string& pattern) const;
 
  private:
   const Value& at(const std::string& name) const;
   std::map<std::string, Value> values_;
+  std::map<std::string, RawParam> given_;
 };
 
 /// The parameter list of one plugin.
@@ -80,8 +100,16 @@ class WHIRL_API ParamSchema {
                     std::string description);
   /// A file path; `def` empty = required-without-default (optional parameter).
   ParamSchema& path(const std::string& name, std::string description);
+  /// A list of reals; `def` nullopt = optional without default, {} = the empty list.
+  ParamSchema& reals(const std::string& name, std::optional<std::vector<double>> def, Quantity q,
+                     std::string description, double min = -std::numeric_limits<double>::infinity(),
+                     double max = std::numeric_limits<double>::infinity());
+  /// A list of words; `def` nullopt = optional without default.
+  ParamSchema& words(const std::string& name, std::optional<std::vector<std::string>> def,
+                     std::vector<std::string> choices, std::string description);
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
+  /// The declaration of `name` (or of the pattern family it belongs to); nullptr if none.
   const ParamSpec* find(const std::string& name) const;
 
   /// Validate raw values (unit system `units`) into a ParamSet with defaults filled in.

@@ -1,0 +1,292 @@
+// `damped_modes` (damped natural modes and stability in frequency windows at fixed speeds) and
+// `damped_critical_speeds` (on the synchronous line), on the Level-II rotor with its actual
+// bearings (spec Sec. 7.4-7.10); `cross_check = true` repeats every search with the other
+// damped strategy.
+#include <cmath>
+
+#include "Analyses.hpp"
+#include "DampedContext.hpp"
+#include "whirl/rotor/Sweep.hpp"
+#include "whirl/rotor/analyses/DampedTables.hpp"
+
+namespace whirl {
+
+namespace tables {
+
+namespace {
+
+TableSpecPtr modeSpec(const std::string& name, const std::string& title, bool synchronous) {
+  ColumnSpec speed = synchronous ? valueColumn("speed", ColumnUnit::fixed("rpm"), 8, true)
+                                 : keyColumn("speed", ColumnUnit::fixed("rpm"), 8);
+  return declareTable(name, title,
+                      {methodColumn("strategy"), speed, keyColumn("window"), keyColumn("whirl"),
+                       valueColumn("frequency", ColumnUnit::fixed("Hz"), 9, true), valueColumn("zeta", ColumnUnit::fixed("-"), 6, true),
+                       valueColumn("log decrement", ColumnUnit::fixed("-"), 6), infoColumn("stability"),
+                       valueColumn("system damping", ColumnUnit::of(Quantity::Damping), 6),
+                       infoColumn("D check", ColumnUnit::fixed("-"), 4), infoColumn("error estimate", ColumnUnit::fixed("Hz"), 2)},
+                      TableOutput::Report, CompareRows::Roots);
+}
+
+TableSpecPtr shapeSpec(const std::string& name) {
+  return declareTable(name, "Damped mode shapes as orbits at the action DOFs (largest deflection = 1)",
+                      {valueColumn("frequency", ColumnUnit::fixed("Hz"), 9), keyColumn("speed", ColumnUnit::fixed("rpm"), 8),
+                       keyColumn("station"), keyColumn("dof"), valueColumn("major", ColumnUnit::fixed("-"), 6),
+                       valueColumn("minor", ColumnUnit::fixed("-"), 6), valueColumn("inclination", ColumnUnit::fixed("deg"), 5),
+                       valueColumn("phase", ColumnUnit::fixed("deg"), 5), valueColumn("ellipticity", ColumnUnit::fixed("-"), 4)},
+                      TableOutput::Files);
+}
+
+TableSpecPtr iterationSpec(const std::string& name) {
+  return declareTable(name, "Iteration record (seed_newton)",
+                      {keyColumn("speed", ColumnUnit::fixed("rpm"), 8), keyColumn("window"), keyColumn("root"),
+                       keyColumn("iteration"), valueColumn("frequency", ColumnUnit::fixed("Hz"), 10),
+                       valueColumn("system damping", ColumnUnit::of(Quantity::Damping), 6),
+                       valueColumn("residue", ColumnUnit::fixed("-"), 3), valueColumn("modal mass", ColumnUnit::fixed("-"), 5),
+                       valueColumn("zeta", ColumnUnit::fixed("-"), 5), valueColumn("D check", ColumnUnit::fixed("-"), 3),
+                       infoColumn("event")});
+}
+
+TableSpecPtr crossCheckSpec(const std::string& name) {
+  return declareTable(name, "Cross-check: {a} against {b} (nu_a vs |s|, zeta_a vs -Re s/|s|)",
+                      {keyColumn("speed", ColumnUnit::fixed("rpm"), 8), valueColumn("frequency {a}", ColumnUnit::fixed("Hz"), 9),
+                       valueColumn("frequency {b}", ColumnUnit::fixed("Hz"), 9),
+                       valueColumn("relative difference", ColumnUnit::fixed("-"), 3),
+                       valueColumn("zeta {a}", ColumnUnit::fixed("-"), 6), valueColumn("zeta {b}", ColumnUnit::fixed("-"), 6)});
+}
+
+}  // namespace
+
+const TableSpecPtr& damped_modes::spec() {
+  static const TableSpecPtr t = modeSpec("damped_modes", "Damped natural modes and stability (zeta < 0: unstable)", false);
+  return t;
+}
+const TableSpecPtr& damped_modes::criticalSpec() {
+  static const TableSpecPtr t =
+      modeSpec("damped_critical_speeds", "Damped critical speeds (synchronous line; speed = frequency / order)", true);
+  return t;
+}
+const TableSpecPtr& damped_shapes::spec() {
+  static const TableSpecPtr t = shapeSpec("damped_modes_shapes");
+  return t;
+}
+const TableSpecPtr& damped_shapes::criticalSpec() {
+  static const TableSpecPtr t = shapeSpec("damped_critical_speeds_shapes");
+  return t;
+}
+const TableSpecPtr& damped_iterations::spec() {
+  static const TableSpecPtr t = iterationSpec("damped_modes_iterations");
+  return t;
+}
+const TableSpecPtr& damped_iterations::criticalSpec() {
+  static const TableSpecPtr t = iterationSpec("damped_critical_speeds_iterations");
+  return t;
+}
+const TableSpecPtr& damped_cross_check::spec() {
+  static const TableSpecPtr t = crossCheckSpec("damped_modes_cross_check");
+  return t;
+}
+const TableSpecPtr& damped_cross_check::criticalSpec() {
+  static const TableSpecPtr t = crossCheckSpec("damped_critical_speeds_cross_check");
+  return t;
+}
+
+}  // namespace tables
+
+namespace rotor_analyses {
+
+namespace {
+
+void addModeRows(Table& t, const std::string& key, const DampedModeRun& run, const Units& u) {
+  for (const auto& m : run.modes) {
+    const double c = std::isfinite(m.mode.system_damping) ? u.fromSI(Quantity::Damping, m.mode.system_damping) : 0.0;
+    t.rows.push_back({key, radPerSecToRpm(m.mode.spin), long(m.window + 1), std::string(problemName(m.problem)),
+                      radPerSecToHz(m.mode.nu), m.mode.zeta, std::isfinite(m.mode.log_decrement) ? m.mode.log_decrement : 0.0,
+                      std::string(m.mode.zeta > 0 ? "stable" : (m.mode.zeta < 0 ? "UNSTABLE" : "neutral")), c,
+                      std::isfinite(m.mode.d_check) ? m.mode.d_check : 0.0, radPerSecToHz(m.mode.error_estimate)});
+  }
+}
+
+class DampedModes final : public Analysis {
+ public:
+  DampedModes(const ParamSet& p, bool synchronous)
+      : sec_(synchronous ? "damped_critical_speeds" : "damped_modes"), synchronous_(synchronous), revisions_(revisions(p)) {
+    rq_.synchronous = synchronous;
+    if (!synchronous)
+      for (double rpm : p.reals("speeds_rpm")) rq_.speeds.push_back(rpmToRadPerSec(rpm));
+    readWindows(p);
+    rq_.order = synchronous ? p.real("order") : 1.0;
+    if (!(rq_.order > 0.0)) throw InputError("study: " + sec_ + ".order must be positive");
+    if (rq_.window_points.empty()) {
+      rq_.points = int(p.integer("points"));
+      if (rq_.points < 3 || rq_.points > 1000) throw InputError("study: " + sec_ + ".points must be 3..1000");
+    }
+    rq_.modes = int(p.integer("modes"));
+    senses(p, rq_.forward, rq_.backward);
+    const auto& st = p.reals("starts");
+    if (st.size() % 2) throw InputError("study: " + sec_ + ".starts needs pairs (frequency Hz, system damping)");
+    starts_ = st;
+    rq_.record = p.boolean("iteration_record");
+    cross_ = p.boolean("cross_check");
+  }
+
+  void prepare(AnalysisSystem& system, const std::string& instance) override {
+    auto& rotor = system.as<RotorSystem>(sec_);
+    ctx_.prepare(rotor, revisions_, instance, sec_, cross_);
+    rq_.starts.clear();
+    for (std::size_t i = 0; i < starts_.size(); i += 2)
+      rq_.starts.push_back({hzToRadPerSec(starts_[i]), rotor.model().units.toSI(Quantity::Damping, starts_[i + 1])});
+  }
+
+  Results run(const AnalysisSystem& system, Progress& progress) const override {
+    const auto& rotor = system.as<RotorSystem>(sec_);
+    const LevelTwo& l2 = ctx_.levelTwo(rotor, top_ * rq_.order);
+    const Units& out = rotor.outputUnits();
+    DampedModeRun run;
+    {
+      ProgressTask task(progress, sec_, 0);
+      DampedModeRequest request = rq_;
+      request.progress = task.callback();
+      run = dampedModes(l2, rotor.element(), ctx_.strategy(), request);
+    }
+    Results r;
+    Table t = makeTable(synchronous_ ? tables::damped_modes::criticalSpec() : tables::damped_modes::spec(), out);
+    addModeRows(t, ctx_.strategyKey(), run, out);
+    r.evaluations[t.name] += run.evaluations;
+    r.add(std::move(t));
+    for (const auto& w : run.warnings) r.warn(w);
+    r.line("");
+    Table shapes = makeTable(synchronous_ ? tables::damped_shapes::criticalSpec() : tables::damped_shapes::spec(), out);
+    for (const auto& m : run.modes)
+      for (std::size_t i = 0; i < m.orbits.size(); ++i) {
+        const Orbit& o = m.orbits[i];
+        shapes.rows.push_back({radPerSecToHz(m.mode.nu), radPerSecToRpm(m.mode.spin), long(m.dofs[i].station + 1),
+                               std::string(m.dofs[i].slope ? "slope" : "deflection"), o.major, o.minor,
+                               o.inclination * kDeg, o.phase * kDeg, o.ellipticity});
+      }
+    r.add(std::move(shapes));
+    if (rq_.record) {
+      Table it = makeTable(synchronous_ ? tables::damped_iterations::criticalSpec() : tables::damped_iterations::spec(), out);
+      for (const auto& e : run.record)
+        it.rows.push_back({radPerSecToRpm(e.spin), long(e.window + 1), long(e.step.root), long(e.step.iteration),
+                           radPerSecToHz(e.step.nu), out.fromSI(Quantity::Damping, e.step.c), e.step.residue,
+                           e.step.modal_mass, e.step.zeta, e.step.d_check, e.step.event});
+      r.add(std::move(it));
+      r.line("");
+    }
+    if (ctx_.other()) {
+      const auto o = dampedModes(l2, rotor.element(), *ctx_.other(), rq_);
+      for (const auto& w : o.warnings) r.warn(w);
+      r.add(crossCheck(run, o, out));
+      r.line("");
+    }
+    return r;
+  }
+
+ private:
+  /// frequency (speed) windows: pairs of bounds, or groups each with its own point count
+  void readWindows(const ParamSet& p) {
+    const SweepAxis axis = synchronous_ ? SweepAxis::Speed : SweepAxis::Frequency;
+    for (const char* k : synchronous_ ? std::vector<const char*>{"rpm_min", "rpm_max"} : std::vector<const char*>{"f_min_hz", "f_max_hz"})
+      if (p.given(k))
+        throw InputError(p.origin(k) + ": " + sec_ + " has no single window " + k + "; give " +
+                         (synchronous_ ? "windows_rpm = lo, hi, ... or speed_groups_rpm" : "windows_hz = lo, hi, ... or frequency_groups_hz") +
+                         " = lower:upper:points, ...");
+    const std::string gkey = sec_ + (synchronous_ ? ".speed_groups_rpm" : ".frequency_groups_hz");
+    const std::string wkey = synchronous_ ? "windows_rpm" : "windows_hz";
+    if (p.has(synchronous_ ? "speed_groups_rpm" : "frequency_groups_hz")) {
+      if (p.has(wkey)) throw InputError("study: " + sec_ + " gives both " + gkey + " and " + wkey + "; use one");
+      const Sweep sweep = readSweep(p, sec_, axis, kGroups);
+      for (const SweepGroup& g : sweep.groups) {
+        rq_.windows.emplace_back(g.lo, g.hi);
+        rq_.window_points.push_back(g.points);
+        if (g.points < 3) throw InputError("study: " + gkey + ": damped searches need at least 3 points per group");
+      }
+      top_ = sweep.upper();
+      rq_.spacing = sweep.spacing;
+      return;
+    }
+    const std::vector<double> w = p.has(wkey) ? p.reals(wkey) : std::vector<double>{};
+    if (w.empty() || w.size() % 2)
+      throw InputError("study: " + sec_ + "." + wkey + " needs pairs of bounds (lo, hi, lo, hi, ...); got " +
+                       std::to_string(w.size()) + " values (or give " + gkey + " = lower:upper:points, ...)");
+    for (std::size_t i = 0; i < w.size(); i += 2) {
+      const double f = synchronous_ ? rpmToRadPerSec(1.0) : hzToRadPerSec(1.0);
+      if (!(w[i] > 0.0 && w[i + 1] > w[i]))
+        throw InputError("study: " + sec_ + "." + wkey + ": window " + std::to_string(i / 2 + 1) + " must have 0 < lo < hi");
+      rq_.windows.emplace_back(f * w[i], f * w[i + 1]);
+      top_ = std::max(top_, f * w[i + 1]);
+    }
+  }
+
+  Table crossCheck(const DampedModeRun& a, const DampedModeRun& b, const Units& out) const {
+    Table t = makeTable(synchronous_ ? tables::damped_cross_check::criticalSpec() : tables::damped_cross_check::spec(), out,
+                        {{"a", ctx_.strategyKey()}, {"b", ctx_.otherKey()}});
+    for (const auto& m : a.modes) {
+      const DampedModeResult* best = nullptr;
+      for (const auto& n : b.modes)
+        if ((synchronous_ || n.mode.spin == m.mode.spin) && n.window == m.window &&
+            (!best || std::fabs(n.mode.nu - m.mode.nu) < std::fabs(best->mode.nu - m.mode.nu)))
+          best = &n;
+      if (!best) continue;
+      t.rows.push_back({radPerSecToRpm(m.mode.spin), radPerSecToHz(m.mode.nu), radPerSecToHz(best->mode.nu),
+                        best->mode.nu / m.mode.nu - 1.0, m.mode.zeta, best->mode.zeta});
+    }
+    return t;
+  }
+
+  static constexpr SweepDefaults kGroups{9, "geometric", -1.0, "points", "spacing"};
+
+  std::string sec_;
+  bool synchronous_;
+  std::map<std::string, RawParam> revisions_;
+  DampedModeRequest rq_;
+  std::vector<double> starts_;
+  bool cross_ = true;
+  double top_ = 0.0;
+  DampedContext ctx_;
+};
+
+AnalysisInfo dampedInfo(bool synchronous) {
+  AnalysisInfo a;
+  a.system = "rotor";
+  ParamSchema& s = a.schema;
+  if (synchronous) {
+    a.key = "damped_critical_speeds";
+    a.description = "damped critical speeds on the synchronous line (Level II, damped bearings)";
+    s.reals("windows_rpm", std::nullopt, Quantity::Speed, "speed windows: lo, hi, lo, hi, ... (or speed_groups_rpm)");
+    declareSweep(s, SweepAxis::Speed, {9, "geometric", -1.0, "points", "spacing"});
+    s.real("order", 1.0, Quantity::Dimensionless, "order line: frequency = order x speed; > 0", 0.0);
+    declareWhirl(s, "forward", "whirl senses searched when the bearings are isotropic");
+    a.tables = {tables::damped_modes::criticalSpec(), tables::damped_shapes::criticalSpec(),
+                tables::damped_iterations::criticalSpec(), tables::damped_cross_check::criticalSpec()};
+  } else {
+    a.key = "damped_modes";
+    a.description = "damped natural modes and stability in frequency windows at fixed speeds (Level II, damped bearings)";
+    s.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds", 0.0);
+    s.reals("windows_hz", std::nullopt, Quantity::Frequency, "frequency windows: lo, hi, lo, hi, ... (or frequency_groups_hz)");
+    declareSweep(s, SweepAxis::Frequency, {9, "geometric", -1.0, "points", "spacing"});
+    declareWhirl(s, "both", "whirl senses searched when the bearings are isotropic");
+    a.tables = {tables::damped_modes::spec(), tables::damped_shapes::spec(), tables::damped_iterations::spec(),
+                tables::damped_cross_check::spec()};
+  }
+  // the sweep declared "points" for groups; in the windows form it is the points per window
+  s.integer("modes", 1, "modes sought per window (the seed's IGEN)", 1, 50);
+  s.reals("starts", std::vector<double>{}, Quantity::Dimensionless,
+          "user starts in every window: frequency [Hz], system damping [model damping unit], ... (the seed's card 17)");
+  s.boolean("iteration_record", false, "keep the seed_newton iteration record (<analysis>_iterations.csv)");
+  s.boolean("cross_check", true, "repeat every search with the other damped strategy and tabulate both");
+  declareRevisions(s);
+  a.reads = {"damped_search", "level2"};
+  return a;
+}
+
+}  // namespace
+
+AnalysisInfo dampedModesInfo() { return dampedInfo(false); }
+AnalysisInfo dampedCriticalSpeedsInfo() { return dampedInfo(true); }
+std::unique_ptr<Analysis> makeDampedModes(const ParamSet& p) { return std::make_unique<DampedModes>(p, false); }
+std::unique_ptr<Analysis> makeDampedCriticalSpeeds(const ParamSet& p) { return std::make_unique<DampedModes>(p, true); }
+
+}  // namespace rotor_analyses
+
+}  // namespace whirl

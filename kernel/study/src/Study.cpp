@@ -1,0 +1,127 @@
+#include "whirl/study/Study.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <set>
+
+#include "StudySystems.hpp"
+#include "whirl/core/Error.hpp"
+#include "whirl/io/ModelReader.hpp"
+
+namespace whirl {
+
+namespace fs = std::filesystem;
+
+struct Study::Planned {
+  std::string entry, name, label;
+  std::unique_ptr<Analysis> analysis;
+};
+
+namespace {
+
+bool validInstanceLabel(const std::string& label) {
+  if (label.empty()) return false;
+  for (char c : label)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+/// The study file: the one given, else study.ini beside the model (if there is one).
+std::string studyFile(const StudyOptions& o) {
+  if (!o.study_path.empty()) return o.study_path;
+  const fs::path beside = fs::path(o.model_path).parent_path() / "study.ini";
+  return fs::exists(beside) ? beside.string() : "";
+}
+
+std::string list(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+/// The analyses of the registry that run on `kind`.
+std::vector<std::string> analysesFor(const Registry& registry, const std::string& kind) {
+  std::vector<std::string> out;
+  for (const auto& key : registry.keys<Analysis>())
+    if (registry.info<Analysis>(key).system == kind) out.push_back(key);
+  return out;
+}
+
+}  // namespace
+
+Study::Study(const Registry& registry, const StudyOptions& options) { plan(registry, options); }
+Study::~Study() = default;
+
+void Study::plan(const Registry& registry, const StudyOptions& opt) {
+  kind_ = modelKind(opt.model_path);
+  if (kind_ != "rotor" && kind_ != "isolated_mass")
+    throw InputError(opt.model_path + ": [model] kind = '" + kind_ + "'; valid: rotor, isolated_mass");
+  StudySettings s;
+  auto model = study_systems::readModel(kind_, opt.model_path, s);  // an isolated mass may carry [study] tables
+  const std::string study = studyFile(opt);
+  if (!study.empty()) s.loadIni(study);
+  for (const auto& o : opt.overrides) s.applyOverride(o);
+
+  // the analyses of analysis.run
+  const std::vector<std::string> valid = analysesFor(registry, kind_);
+  entries_ = s.words("analysis.run", {kind_ == "rotor" ? "natural_frequencies" : "modes"});
+  std::set<std::string> seen, running;
+  std::vector<std::string> reads;  // shared sections the running analyses read
+  for (const auto& entry : entries_) {
+    const auto [name, label] = splitInstance(entry);
+    if (entry.find('@') != std::string::npos && !validInstanceLabel(label))
+      throw InputError("study: analysis.run entry '" + entry +
+                       "': an instance label after '@' is one or more letters, digits, '_' or '-'");
+    if (!seen.insert(entry).second)
+      throw InputError("study: analysis.run lists '" + entry + "' twice; run an analysis again as separate "
+                       "instances with their own sections, e.g. " + name + "@a, " + name + "@b");
+    if (std::find(valid.begin(), valid.end(), name) == valid.end())
+      throw InputError("study: analysis.run entry '" + entry + "' is unknown for " +
+                       (kind_ == "rotor" ? std::string("a rotor") : std::string("an isolated-mass")) + " model; valid: " +
+                       list(valid) + " (each optionally as an instance NAME@LABEL; whirl analyses lists them)");
+    const AnalysisInfo& info = registry.info<Analysis>(name);
+    reads.insert(reads.end(), info.reads.begin(), info.reads.end());
+    running.insert(name);
+    RawParams raw = s.section(name);
+    study_systems::checkKeys(info.schema, raw, name);
+    if (!label.empty()) {
+      const RawParams own = s.section(entry);
+      study_systems::checkKeys(info.schema, own, entry);
+      for (auto& [k, v] : own) raw[k] = v;  // the instance's own keys over the shared [name] ones
+    }
+    Planned p{entry, name, label, registry.make<Analysis>(name, raw, study_systems::modelUnits(model), "study [" + entry + "]")};
+    analyses_.push_back(std::move(p));
+  }
+
+  // the system, then every analysis prepared against it (nothing runs yet)
+  const std::string units_name = opt.output_units.empty() ? s.text("analysis.units", "") : opt.output_units;
+  const Units model_units = study_systems::modelUnits(model);
+  system_ = study_systems::build(registry, kind_, std::move(model), s, units_name, reads);
+  for (auto& p : analyses_) p.analysis->prepare(*system_, p.entry);
+
+  // every other section: a system section, or one of an analysis not run now, or a mistake
+  const std::vector<std::string> not_run = study_systems::checkSections(registry, kind_, s, entries_, running, reads, model_units);
+  header_ = study_systems::header(kind_, *system_, opt, study, s, not_run);
+}
+
+Results Study::run(Progress& progress, const std::function<void(const Results& part)>& done) {
+  Results all = header_;
+  const auto started = std::chrono::steady_clock::now();
+  for (auto& p : analyses_) {
+    Results r = p.analysis->run(*system_, progress);
+    if (!p.label.empty()) r.report.insert(r.report.begin(), ReportEntry{-1, "[instance " + p.label + "]"});
+    if (done) done(r);
+    if (!p.label.empty())  // an instance: its tables are named TABLE@LABEL and titled with the label
+      for (auto& t : r.tables) {
+        t.name += "@" + p.label;
+        t.title += " [" + p.label + "]";
+      }
+    all.append(std::move(r));
+  }
+  all.analysis_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return all;
+}
+
+}  // namespace whirl
