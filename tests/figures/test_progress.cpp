@@ -1,12 +1,17 @@
 // The progress bar of long sweeps (issue 9, item 3): its text, its throttled drawing into a
-// given stream, and its silence when stderr is not a terminal.
+// given stream, and its silence when stderr is not a terminal. The terminal case needs a
+// pseudo-terminal and skips where none can be opened (tests/figures/no_pty_test.sh checks that).
 #include <fcntl.h>
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <iostream>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -36,12 +41,37 @@ class StderrRedirect {
   std::streambuf* saved_buf_;
 };
 
-/// A pseudo-terminal's slave side: a file descriptor for which isatty() is true.
-int openTerminal() {
-  const int master = posix_openpt(O_RDWR | O_NOCTTY);
-  if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0) return -1;
-  return open(ptsname(master), O_RDWR | O_NOCTTY);
-}
+/// A pseudo-terminal pair; `slave` is a file descriptor for which isatty() is true, or -1 with
+/// `error` saying why when none can be opened (a container or chroot without /dev/pts).
+class PseudoTerminal {
+ public:
+  PseudoTerminal() {
+    master_ = posix_openpt(O_RDWR | O_NOCTTY);
+    if (master_ < 0) {
+      error_ = std::string("posix_openpt: ") + std::strerror(errno);
+      return;
+    }
+    char name[128];
+    if (grantpt(master_) != 0 || unlockpt(master_) != 0 || ptsname_r(master_, name, sizeof name) != 0) {
+      error_ = std::string("grantpt/unlockpt/ptsname: ") + std::strerror(errno);
+      return;
+    }
+    slave_ = open(name, O_RDWR | O_NOCTTY);
+    if (slave_ < 0) error_ = std::string("open ") + name + ": " + std::strerror(errno);
+  }
+  ~PseudoTerminal() {
+    if (slave_ >= 0) close(slave_);
+    if (master_ >= 0) close(master_);
+  }
+  PseudoTerminal(const PseudoTerminal&) = delete;
+  PseudoTerminal& operator=(const PseudoTerminal&) = delete;
+  int slave() const { return slave_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  int master_ = -1, slave_ = -1;
+  std::string error_;
+};
 
 }  // namespace
 
@@ -109,8 +139,11 @@ TEST(Progress, SilentWhenStderrIsNotATerminal) {
 }
 
 TEST(Progress, DrawsOnStderrWhenItIsATerminal) {
-  const int tty = openTerminal();
-  ASSERT_GE(tty, 0) << "cannot open a pseudo-terminal (posix_openpt) to stand in for a terminal";
+  const PseudoTerminal terminal;
+  const int tty = terminal.slave();
+  // A machine without pseudo-terminals (no /dev/pts in a container or chroot) cannot stand
+  // one in for the terminal: the behaviour is untestable there, not broken.
+  if (tty < 0) GTEST_SKIP() << "no pseudo-terminal can be opened here (" << terminal.error() << ")";
   EXPECT_EQ(Progress::terminalOrNull(tty, std::cerr), &std::cerr);
   std::ostringstream sink;
   {
@@ -122,5 +155,4 @@ TEST(Progress, DrawsOnStderrWhenItIsATerminal) {
     bar.step();
     EXPECT_NE(sink.str().find("loud [########################] 100% (2/2)"), std::string::npos) << sink.str();
   }
-  close(tty);
 }
