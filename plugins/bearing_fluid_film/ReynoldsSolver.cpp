@@ -98,8 +98,8 @@ ReynoldsSolver::ReynoldsSolver(ReynoldsOptions o) : o_(o) {
     }
 }
 
-ReynoldsSolver::Solution ReynoldsSolver::solve(const Eigen::Vector2d& eps,
-                                               const Eigen::Vector2d& deps) const {
+ReynoldsSolver::Solution ReynoldsSolver::solve(const Eigen::Vector2d& eps, const Eigen::Vector2d& deps,
+                                               const std::vector<char>* start) const {
   Solution s;
   s.state.ex = eps.x();
   s.state.ey = eps.y();
@@ -145,8 +145,12 @@ ReynoldsSolver::Solution ReynoldsSolver::solve(const Eigen::Vector2d& eps,
   };
 
   s.free.assign(std::size_t(n), 1);
-  if (o_.cavitation == Cavitation::Reynolds)
-    for (int u = 0; u < n; ++u) s.free[std::size_t(u)] = f(u) >= 0.0;
+  if (o_.cavitation == Cavitation::Reynolds) {
+    if (start && start->size() == std::size_t(n))
+      s.free = *start;  // a nearby state's pressurised region: the same solution in fewer iterations
+    else
+      for (int u = 0; u < n; ++u) s.free[std::size_t(u)] = f(u) >= 0.0;
+  }
   s.P = Eigen::VectorXd::Zero(n);
   for (int iter = 0; iter < 100; ++iter) {
     s.iterations = iter + 1;
@@ -227,7 +231,8 @@ FilmCharacteristics ReynoldsSolver::atEccentricity(double eps) const {
   Solution s;
   FilmLoad l;
   auto misalignment = [&](double psi) {
-    s = solve(Eigen::Vector2d(eps * std::cos(psi), eps * std::sin(psi)), Eigen::Vector2d::Zero());
+    s = solve(Eigen::Vector2d(eps * std::cos(psi), eps * std::sin(psi)), Eigen::Vector2d::Zero(),
+              s.free.empty() ? nullptr : &s.free);
     Eigen::VectorXd P = s.P;
     if (o_.cavitation == Cavitation::HalfSommerfeld) P = P.cwiseMax(0.0);
     l = integrate(P);
@@ -311,10 +316,14 @@ FilmCharacteristics ReynoldsSolver::atSommerfeld(double S) const {
     os << "Reynolds solver: Sommerfeld number " << S << " must be positive and finite";
     throw InputError(os.str());
   }
+  std::vector<char> last;  // pressurised region of the previous eps
   auto lnS = [&](double eps) {
     if (o_.groove_width == 0.0) {  // 360 deg film: |F| does not depend on the attitude
-      const FilmLoad l = load(Eigen::Vector2d(eps, 0.0));
-      return std::log(2.0 * lambda_ / (kPi * l.force.norm()));
+      Solution s = solve(Eigen::Vector2d(eps, 0.0), Eigen::Vector2d::Zero(), last.empty() ? nullptr : &last);
+      Eigen::VectorXd P = s.P;
+      if (o_.cavitation == Cavitation::HalfSommerfeld) P = P.cwiseMax(0.0);
+      last = s.free;
+      return std::log(2.0 * lambda_ / (kPi * integrate(P).force.norm()));
     }
     return std::log(atEccentricity(eps).sommerfeld);
   };

@@ -66,7 +66,11 @@ class ReynoldsSolver {
 
  private:
   struct Solution;
-  Solution solve(const Eigen::Vector2d& eps, const Eigen::Vector2d& deps) const;
+  /// @param start initial pressurised region (by unknown) of the active-set iteration, e.g. a
+  /// nearby state's; null: where the right-hand side is non-negative. The solution is the
+  /// complementarity problem's unique one either way; a close start needs fewer iterations.
+  Solution solve(const Eigen::Vector2d& eps, const Eigen::Vector2d& deps,
+                 const std::vector<char>* start = nullptr) const;
   FilmLoad integrate(const Eigen::VectorXd& P) const;
 
   ReynoldsOptions o_;
