@@ -153,8 +153,25 @@ void register_into(Registry& registry) {
            "[deg] width of each of two axial grooves at +-90 deg from the load (0: 360 deg film)", 0.0, 89.0);
     s.text("cavitation", "reynolds", {"reynolds", "half_sommerfeld", "none"},
            "film-rupture condition: reynolds (Swift-Stieber), half_sommerfeld (Guembel), none");
-    s.integer("grid_theta", 120, "circumferential cells of the finite-difference grid", 12, 2000);
-    s.integer("grid_axial", 30, "axial cells of the finite-difference grid", 4, 1000);
+    // No default value: an unset grid is chosen from L/D (automaticGrid); the bearing's
+    // messages name the grid used.
+    auto gridParameter = [&s](const char* key, const char* description, long lo, long hi) {
+      ParamSpec spec;
+      spec.name = key;
+      spec.type = ParamType::Integer;
+      spec.min = double(lo);
+      spec.max = double(hi);
+      spec.description = description;
+      s.add(std::move(spec));
+    };
+    gridParameter("grid_theta",
+                  "circumferential cells of the finite-difference grid (unset: from L/D, max(240, 14 pi D/L) "
+                  "rounded up to a multiple of 8, at most 2000; docs/bearings.md)",
+                  12, 2000);
+    gridParameter("grid_axial",
+                  "axial cells of the finite-difference grid (unset: from L/D and grid_theta, axial cells at most "
+                  "3 times as long as circumferential ones and at least 24, a multiple of 8; docs/bearings.md)",
+                  4, 1000);
     s.boolean("tilt_coefficients", false, "also return the angular (journal tilt) coefficients");
     registry.add<BearingImpedance>(
         "reynolds_journal",
@@ -165,11 +182,14 @@ void register_into(Registry& registry) {
           o.length_over_diameter = j.length / j.diameter;
           o.groove_width = p.real("groove_width_deg") * 3.14159265358979323846 / 180.0;
           o.cavitation = parseCavitation(p.text("cavitation"));
-          o.n_theta = int(p.integer("grid_theta"));
-          o.n_axial = int(p.integer("grid_axial"));
+          const ReynoldsGrid grid = automaticGrid(
+              o.length_over_diameter, p.has("grid_theta") ? int(p.integer("grid_theta")) : 0);
+          o.n_theta = grid.n_theta;
+          o.n_axial = p.has("grid_axial") ? int(p.integer("grid_axial")) : grid.n_axial;
           auto solver = std::make_shared<ReynoldsSolver>(o);
           return std::make_unique<FluidFilmBearing>(
-              j, [solver](double S) { return solver->atSommerfeld(S); }, "reynolds_journal", true,
+              j, [solver](double S) { return solver->atSommerfeld(S); },
+              "reynolds_journal (grid " + std::to_string(o.n_theta) + " x " + std::to_string(o.n_axial) + ")", true,
               p.boolean("tilt_coefficients"));
         });
   }

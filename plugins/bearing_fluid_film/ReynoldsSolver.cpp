@@ -53,6 +53,20 @@ const char* name(Cavitation c) {
   return "?";
 }
 
+ReynoldsGrid automaticGrid(double length_over_diameter, int n_theta) {
+  if (!(length_over_diameter > 0.0) || !std::isfinite(length_over_diameter))
+    throw InputError("Reynolds solver: L/D must be positive");
+  auto roundUp = [](double cells, int lo, int hi) {
+    const double capped = std::min(cells, double(hi));
+    return std::clamp(8 * int(std::ceil(capped / 8.0 - 1e-9)), lo, hi);
+  };
+  ReynoldsGrid g;
+  g.n_theta = n_theta > 0 ? n_theta : roundUp(std::max(240.0, 14.0 * kPi / length_over_diameter), 240, 2000);
+  const double dtheta = 2.0 * kPi / g.n_theta;
+  g.n_axial = roundUp(std::max(24.0, 2.0 * length_over_diameter / (3.0 * dtheta)), 24, 1000);
+  return g;
+}
+
 struct ReynoldsSolver::Solution {
   State state;
   Eigen::VectorXd P;       // by unknown (full-film values for half_sommerfeld)

@@ -40,6 +40,21 @@ struct ReynoldsOptions {
   int n_axial = 30;   ///< axial cells over the full length (nodes: n_axial + 1)
 };
 
+/// Grid of `reynolds_journal` when the model does not give one (docs/bearings.md): cells
+/// square enough, in (theta, zeta = z/R), for the film-rupture line and the axial pressure
+/// profile at every L/D:
+///   circumferential cell  dtheta <= min(2 pi/240, (L/D)/7)   (short bearings: the rupture
+///                                                            boundary layer is ~L/D wide)
+///   axial cell            dzeta  <= 3 dtheta, and >= 24 axial cells (the axial parabola's
+///                                                            quadrature sets S at small L/D)
+/// each count rounded up to a multiple of 8 and kept within the parameters' limits
+/// (2000 circumferential, 1000 axial cells). `n_theta` > 0 keeps a given circumferential count
+/// (the axial one then follows from it).
+struct ReynoldsGrid {
+  int n_theta = 0, n_axial = 0;
+};
+ReynoldsGrid automaticGrid(double length_over_diameter, int n_theta = 0);
+
 /// Film force and moment for one journal state (dimensionless: force / (mu omega R^4/C^2),
 /// plane moment / (mu omega R^5/C^2)).
 struct FilmLoad {

@@ -11,6 +11,16 @@ target_compile_definitions(test_bearings PRIVATE
   WHIRL_BEARING_TABLE_TOOL="$<TARGET_FILE:whirl-bearing-table>")
 add_dependencies(test_bearings whirl-bearing-table)
 
+# the default grid of reynolds_journal against fine grids, L/D 1/16 to 2 (about a minute)
+add_executable(test_fluid_film_grid test_fluid_film_grid.cpp)
+target_link_libraries(test_fluid_film_grid PRIVATE whirl::kernel GTest::gtest GTest::gtest_main whirl_warnings
+                                                   bearing_fluid_film_obj)
+target_include_directories(test_fluid_film_grid PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(test_fluid_film_grid PRIVATE WHIRL_TEST_PLUGIN_DIR="${WHIRL_PLUGIN_BUILD_DIR}"
+                           WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WHIRL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(test_fluid_film_grid ${WHIRL_PLUGINS})
+gtest_discover_tests(test_fluid_film_grid DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 600)
+
 # contract suite (plugins loaded at run time only)
 whirl_add_test(test_bearing_contract test_bearing_contract.cpp)
 target_include_directories(test_bearing_contract PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

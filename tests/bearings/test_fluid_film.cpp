@@ -1,6 +1,7 @@
 // Fluid-film journal bearings: short-bearing closed form against an independent quadrature
 // of the Ocvirk pressure; the stability threshold of a rigid rotor; the Reynolds solver
-// against the short- and long-bearing limits, its grid convergence and its linearisation;
+// against the short- and long-bearing limits, its grid convergence, its default grid (chosen
+// from L/D) and its linearisation;
 // published finite-bearing data; the shipped tables and their interpolation.
 #include <gtest/gtest.h>
 
@@ -186,6 +187,60 @@ TEST(ReynoldsSolver, ApproachesShortBearingAsLengthVanishes) {
     EXPECT_GT(ratio, 2.0);  // at least first order in L/D
     EXPECT_LT(previous, 0.03);
   }
+}
+
+TEST(ReynoldsSolver, AutomaticGridFromLengthOverDiameter) {
+  // dtheta <= min(2 pi/240, (L/D)/7), dzeta <= 3 dtheta, >= 24 axial cells, multiples of 8
+  struct Case { double ld; int nt, nz; };
+  for (const Case c : {Case{1.0 / 16.0, 704, 24}, Case{0.125, 352, 24}, Case{0.25, 240, 24}, Case{0.5, 240, 24},
+                       Case{1.0, 240, 32}, Case{2.0, 240, 56}, Case{4.0, 240, 104}, Case{0.01, 2000, 24},
+                       Case{100.0, 240, 1000}}) {
+    const ReynoldsGrid g = automaticGrid(c.ld);
+    EXPECT_EQ(g.n_theta, c.nt) << "L/D " << c.ld;
+    EXPECT_EQ(g.n_axial, c.nz) << "L/D " << c.ld;
+    const double dtheta = 2.0 * kPi / g.n_theta, dzeta = 2.0 * c.ld / g.n_axial;
+    if (g.n_theta < 2000) {
+      EXPECT_LE(dtheta, std::min(2.0 * kPi / 240.0, c.ld / 7.0) * (1.0 + 1e-12)) << c.ld;
+    }
+    if (g.n_axial < 1000) {
+      EXPECT_LE(dzeta, 3.0 * dtheta * (1.0 + 1e-12)) << c.ld;
+    }
+  }
+  // a given circumferential count: the axial one follows from it
+  EXPECT_EQ(automaticGrid(2.0, 120).n_theta, 120);
+  EXPECT_EQ(automaticGrid(2.0, 120).n_axial, 32);  // 2 (L/D) / (3 * 2 pi / 120) = 25.5
+  EXPECT_EQ(automaticGrid(0.5, 120).n_axial, 24);  // 6.4: the minimum
+}
+
+TEST(ReynoldsSolver, DefaultGridMatchesShortBearingAtSmallLengthOverDiameter) {
+  // Issue 15 item 11: at L/D = 1/16 the former default grid (120 x 30) was 1.5-3.5 % off the
+  // short-bearing limit (rupture-line noise: the boundary layer at the film rupture is ~L/D
+  // wide, 1.2 cells of that grid). Through the plugin, no grid given, at the speeds of
+  // eps = 0.3, 0.5, 0.7 of the short bearing; the finite-length difference itself is
+  // 0.1-0.4 % there (fine grid, docs/bearings.md).
+  auto params = [](const std::string& length) {
+    return test::params({{"diameter", "2.468"}, {"length", length}, {"clearance", "0.00181"},
+                         {"viscosity", "4.857e-7"}, {"static_load", "206.66"}});
+  };
+  const std::string length = "0.15425";  // 2.468 / 16
+  auto rey = test::registry().make<BearingImpedance>("reynolds_journal", params(length), Units(UnitSystem::US), "t");
+  auto sb = test::registry().make<BearingImpedance>("short_bearing", params(length), Units(UnitSystem::US), "t");
+  const JournalData j{2.468 * 0.0254, 0.15425 * 0.0254, 0.00181 * 0.0254,
+                      4.857e-7 * 4.4482216152605 / (0.0254 * 0.0254), 206.66 * 4.4482216152605};
+  double worst = 0.0;
+  for (double eps : {0.3, 0.5, 0.7}) {
+    // the speed at which the short bearing runs at eps
+    const double spin = shortBearingSommerfeld(eps, 1.0 / 16.0) / sommerfeldNumber(j, 1.0);
+    const BearingCoefficients r = rey->coefficients(spin, spin), s = sb->coefficients(spin, spin);
+    const double eK = relMax(r.K, s.K), eB = relMax(r.B, s.B);
+    std::printf("L/D 1/16, eps %.1f (S %.4g): default grid vs short bearing K %.2f %%, B %.2f %%\n", eps,
+                sommerfeldNumber(j, spin), 100.0 * eK, 100.0 * eB);
+    worst = std::max({worst, eK, eB});
+  }
+  EXPECT_LT(worst, 0.006);
+  // the grid chosen is named in the bearing's messages
+  const std::string out = message([&] { rey->coefficients(rpmToRadPerSec(1.0), 0.0); });
+  EXPECT_NE(out.find("reynolds_journal (grid 704 x 24) at 1 rpm"), std::string::npos) << out;
 }
 
 TEST(ReynoldsSolver, LongBearingLimitsOfTheLoad) {
