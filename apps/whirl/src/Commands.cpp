@@ -7,7 +7,7 @@
 
 #include <boost/program_options.hpp>
 
-#include "ParamText.hpp"
+#include "whirl/io/Listing.hpp"
 #include "Study.hpp"
 #include "compare/CompareCommand.hpp"
 #include "deck/DeckCommands.hpp"
@@ -35,6 +35,7 @@ const char* kUsage =
     "       whirl convert MODEL.toml... [-c STUDY.ini] --to deck [-o OUT.deck]\n"
     "       whirl report RESULTS_DIR [-o report.html] [--gnuplot PATH] [--pdf]\n"
     "       whirl plugins [--plugin-dir DIR]...\n"
+    "       whirl analyses [NAME] [--plugin-dir DIR]...   (every analysis and its study keys)\n"
     "       whirl --version | --help\n";
 
 struct UsageError : std::runtime_error {
@@ -42,50 +43,6 @@ struct UsageError : std::runtime_error {
 };
 
 void loadPlugins(Registry& registry, const std::vector<std::string>& dirs) { loadRegistry(registry, dirs); }
-
-std::string showDefault(const ParamSpec& s) {
-  if (!s.default_value) return "(unset)";
-  if (s.type != ParamType::Real) return *s.default_value;
-  const std::string value = shortestText(std::strtod(s.default_value->c_str(), nullptr));  // SI, as declared
-  if (s.quantity == Quantity::Dimensionless) return value;
-  return value + " " + Units(UnitSystem::SI).label(s.quantity);
-}
-
-std::string showUnit(const ParamSpec& s) {
-  if (s.type != ParamType::Real || s.quantity == Quantity::Dimensionless) return "-";
-  return Units(UnitSystem::US).label(s.quantity) + " | " + Units(UnitSystem::SI).label(s.quantity);
-}
-
-std::string showRange(const ParamSpec& s) {
-  if (!s.choices.empty()) {
-    std::string c;
-    for (const auto& v : s.choices) c += (c.empty() ? "" : ", ") + v;
-    return "{" + c + "}";
-  }
-  if (s.type == ParamType::Boolean || s.type == ParamType::Text) return "";
-  std::ostringstream os;
-  os << "[" << s.min << ", " << s.max << "]";
-  return os.str();
-}
-
-int listPlugins(const Registry& registry, std::ostream& out) {
-  std::string kind;
-  for (const auto& p : registry.list()) {
-    if (p.kind == "analysis") continue;  // whirl analyses lists them
-    if (p.kind != kind) {
-      kind = p.kind;
-      out << (out.tellp() > 0 ? "\n" : "") << "[" << kind << "]\n";
-    }
-    out << "  " << p.key << " - " << p.description << "\n    file: " << p.source << "\n";
-    for (const auto& s : p.schema.specs()) {
-      out << "    " << std::left << std::setw(20) << s.name << " " << std::setw(8) << name(s.type)
-          << " default " << std::setw(14) << showDefault(s) << " unit " << std::setw(24) << showUnit(s)
-          << " " << showRange(s) << "\n      " << s.description << "\n" << std::right;
-    }
-  }
-  if (kind.empty()) out << "(no plugins found on the search path)\n";
-  return 0;
-}
 
 int run(const std::vector<std::string>& args, std::ostream& out) {
   po::options_description opts("whirl run");
@@ -145,7 +102,28 @@ int plugins(const std::vector<std::string>& args, std::ostream& out) {
   Registry registry;
   loadPlugins(registry, vm.count("plugin-dir") ? vm["plugin-dir"].as<std::vector<std::string>>()
                                                : std::vector<std::string>{});
-  return listPlugins(registry, out);
+  listPlugins(registry, out);
+  return 0;
+}
+
+int analyses(const std::vector<std::string>& args, std::ostream& out) {
+  po::options_description opts("whirl analyses");
+  opts.add_options()("name", po::value<std::string>(), "one analysis")(
+      "plugin-dir", po::value<std::vector<std::string>>()->composing(), "extra plugin folder");
+  po::positional_options_description pos;
+  pos.add("name", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(e.what());
+  }
+  Registry registry;
+  loadPlugins(registry, vm.count("plugin-dir") ? vm["plugin-dir"].as<std::vector<std::string>>()
+                                               : std::vector<std::string>{});
+  listAnalyses(registry, out, vm.count("name") ? vm["name"].as<std::string>() : "");
+  return 0;
 }
 
 }  // namespace
@@ -165,6 +143,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     }
     if (cmd == "run") return run(rest, out);
     if (cmd == "plugins") return plugins(rest, out);
+    if (cmd == "analyses") return analyses(rest, out);
     if (cmd == "compare") return compareCommand(rest, out, loadPlugins);
     if (cmd == "convert") {
       Registry registry;
@@ -172,7 +151,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       return deck::convertCommand(rest, registry, out);
     }
     if (cmd == "report") return reportCommand(rest, out, err);
-    throw UsageError("unknown command '" + cmd + "'; valid: run, compare, convert, plugins, report");
+    throw UsageError("unknown command '" + cmd + "'; valid: run, compare, convert, plugins, analyses, report");
   } catch (const UsageError& e) {
     err << "whirl: " << e.what() << "\n" << kUsage;
     return 2;
