@@ -274,3 +274,50 @@ TEST(DeckCli, DecksAgreeWithTheSampleRotorStudies) {
       for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-6 * b[i]) << inst << " " << whirl_sense;
     }
 }
+
+namespace {
+
+/// The rows of every item 11.0 (bending end determinants) of a report-layout printout, in order.
+std::vector<int> determinantRows(const std::string& out) {
+  std::vector<int> rows;
+  std::istringstream in(out);
+  std::string line;
+  int* n = nullptr;
+  while (std::getline(in, line)) {
+    if (line.rfind("11.0 ", 0) == 0) {
+      rows.push_back(0);
+      n = &rows.back();
+      std::getline(in, line);  // the heading
+      continue;
+    }
+    if (line.empty()) n = nullptr;
+    else if (n) ++*n;
+  }
+  return rows;
+}
+
+}  // namespace
+
+// Issue 15, item 1: a speed group's rows come from its own part and instance, never from a
+// group whose window touches or overlaps it. The shipped deck's two groups (50-90 Hz and
+// 85-115 Hz) are computed on different springs (two parts): 11 + 11 rows, not 13 + 12. A deck
+// whose two touching groups share the springs (one part, two instances): 11 + 11, not 12 + 12.
+TEST(DeckCli, ReportLayoutGroupsHoldOnlyTheirOwnRows) {
+  const Result shipped = whirl("run " + tl("async_resonance.deck") + " --layout report -o " + (scratch() / "own1").string());
+  ASSERT_EQ(shipped.code, 0) << shipped.err;
+  EXPECT_EQ(determinantRows(shipped.out), (std::vector<int>{11, 11})) << shipped.out;
+  std::string deck = slurp(tl("async_resonance.deck"));
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"  960950.0", "  139890.0"}, {"      85.0     115.0", "      90.0     130.0"}}) {
+    const auto at = deck.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    deck.replace(at, from.size(), to);
+    if (from == "  960950.0") deck.replace(deck.find(from), from.size(), to);  // both bearings
+  }
+  const fs::path touching = scratch() / "touching.deck";
+  std::ofstream(touching) << deck;
+  const Result one_part = whirl("run " + touching.string() + " --layout report -o " + (scratch() / "own2").string());
+  ASSERT_EQ(one_part.code, 0) << one_part.err;
+  EXPECT_NE(one_part.out.find("converted to 1 Whirl model"), std::string::npos) << one_part.out;
+  EXPECT_EQ(determinantRows(one_part.out), (std::vector<int>{11, 11})) << one_part.out;
+}

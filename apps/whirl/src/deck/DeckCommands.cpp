@@ -61,6 +61,7 @@ void runLegacy(const Registry& registry, const app::RunOptions& options, bool de
   const fs::path dir = options.output_dir;
   std::vector<LoadedPart> loaded;
   std::vector<app::RunOptions> runs;
+  std::vector<std::vector<int>> part_groups;  // the deck's speed groups each part computes
   Deck deck;
   if (deck_input) {
     if (!options.study_path.empty())
@@ -78,6 +79,7 @@ void runLegacy(const Registry& registry, const app::RunOptions& options, bool de
       ro.study_path = stem.string() + ".ini";
       ro.output_dir = pdir.string();
       runs.push_back(ro);
+      part_groups.push_back(parts[k].groups);
     }
     out << "Deck " << options.model_path << " (" << deck.ncase << " speed group" << (deck.ncase > 1 ? "s" : "")
         << ") converted to " << parts.size()
@@ -90,6 +92,8 @@ void runLegacy(const Registry& registry, const app::RunOptions& options, bool de
     auto src = whirlSources(loaded, registry);
     deck = whirlToDeck(src);
     if (runs[0].study_path.empty()) runs[0].study_path = studyOf(model, "").string();
+    part_groups.emplace_back();
+    for (int g = 1; g <= int(deck.groups.size()); ++g) part_groups.back().push_back(g);
   }
   std::vector<app::RunRecord> records;
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -102,7 +106,7 @@ void runLegacy(const Registry& registry, const app::RunOptions& options, bool de
     records.push_back(app::runStudy(registry, runs[k], whirl_report));
     writeFile(fs::path(runs[k].output_dir) / "whirl-report.txt", whirl_report.str());
   }
-  if (report) printReportLayout(deck, records, out);
+  if (report) printReportLayout(deck, records, part_groups, out);
 }
 
 int convertCommand(const std::vector<std::string>& args, const Registry& registry, std::ostream& out) {

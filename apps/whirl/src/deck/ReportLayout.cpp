@@ -1,11 +1,16 @@
 #include "ReportLayout.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
 
+#include "whirl/rotor/analyses/DampedTables.hpp"
+#include "whirl/rotor/analyses/ImpedanceTables.hpp"
+#include "whirl/rotor/analyses/ModalTables.hpp"
+#include "whirl/rotor/analyses/TorsionTables.hpp"
 #include "whirl/search/Grid.hpp"
 
 namespace whirl::deck {
@@ -60,18 +65,35 @@ void item(std::ostream& os, const std::string& number_text, const std::string& t
   os << "\n" << std::left << std::setw(6) << number_text << std::right << " " << title << "\n";
 }
 
-int column(const ResultTable& t, const std::string& name, const std::string& unit = "") {
-  for (std::size_t i = 0; i < t.columns.size(); ++i)
-    if (t.columns[i].name == name && (unit.empty() || t.columns[i].unit == unit)) return int(i);
-  return -1;
+/// What the layout reads: the records of the deck's parts and, per speed group (0-based), the
+/// part that computed it.
+struct Runs {
+  const std::vector<RunRecord>& records;
+  std::vector<std::size_t> part_of_group;
+};
+
+/// The speed group (1-based) an instance label g<N>[f<M>] names; 0 for none.
+int labelGroup(const std::string& table_name) {
+  const auto at = table_name.find('@');
+  if (at == std::string::npos || at + 2 > table_name.size() || table_name[at + 1] != 'g') return 0;
+  int n = 0;
+  std::size_t i = at + 2;
+  for (; i < table_name.size() && std::isdigit(static_cast<unsigned char>(table_name[i])); ++i) n = 10 * n + (table_name[i] - '0');
+  return i == at + 2 ? 0 : n;
 }
 
-/// Every table named `base` or `base@...` of all parts.
-std::vector<const ResultTable*> tables(const std::vector<RunRecord>& recs, const std::string& base) {
+/// The tables of `spec` that hold speed group `gi`'s rows: those of the part that computed the
+/// group, and of an asynchronous group only those of its own analysis instance (instances of
+/// asynchronous groups are never merged, so their label names the group).
+std::vector<const ResultTable*> tables(const Runs& runs, const TableSpecPtr& spec, std::size_t gi, bool asynchronous) {
   std::vector<const ResultTable*> out;
-  for (const auto& r : recs)
-    for (const auto& t : r.tables)
-      if (t.name == base || t.name.rfind(base + "@", 0) == 0) out.push_back(&t);
+  const std::size_t part = gi < runs.part_of_group.size() ? runs.part_of_group[gi] : 0;
+  if (part >= runs.records.size()) return out;
+  for (const ResultTable* t : runs.records[part].tablesOf(spec)) {
+    const int g = labelGroup(t->name);
+    if (asynchronous && g != 0 && g != int(gi + 1)) continue;
+    out.push_back(t);
+  }
   return out;
 }
 
@@ -80,22 +102,28 @@ bool within(double v, double lo, double hi) {
   return v >= lo - tol && v <= hi + tol;
 }
 
-/// Rows of `base` tables that belong to speed group g (by their speed / frequency columns).
-void groupRows(std::ostream& os, const std::vector<RunRecord>& recs, const std::string& base, const SpeedGroup& g,
-               const std::vector<std::pair<std::string, std::string>>& cols, const std::string& empty,
+/// A column of a layout table: the report's heading, its unit text, the declared column.
+struct Col {
+  std::string name, unit;
+  int column;
+};
+
+/// The rows of speed group gi of the tables of `spec` (by their speed and frequency columns,
+/// `speed` / `frequency` declared columns or -1).
+void groupRows(std::ostream& os, const Runs& runs, const TableSpecPtr& spec, int speed, int frequency, int station,
+               std::size_t gi, const SpeedGroup& g, const std::vector<Col>& cols, const std::string& empty,
                const std::vector<int>& only_stations = {}) {
   bool header = false, any = false;
-  for (const ResultTable* t : tables(recs, base)) {
-    const int sp = column(*t, "speed", "rpm"), fr = column(*t, "frequency", "Hz");
+  for (const ResultTable* t : tables(runs, spec, gi, g.lrun == 0)) {
+    const int sp = speed >= 0 ? t->column(speed) : -1, fr = frequency >= 0 ? t->column(frequency) : -1;
     std::vector<int> idx;
-    for (const auto& [name, unit] : cols) idx.push_back(column(*t, name, unit));
+    for (const auto& c : cols) idx.push_back(t->column(c.column));
     if (!header) {
-      for (std::size_t i = 0; i < cols.size(); ++i)
-        os << std::setw(16) << (cols[i].first + (cols[i].second.empty() || cols[i].second == "-" ? "" : " (" + cols[i].second + ")"));
+      for (const auto& c : cols) os << std::setw(16) << (c.name + (c.unit.empty() || c.unit == "-" ? "" : " (" + c.unit + ")"));
       os << "\n";
       header = true;
     }
-    const int st = column(*t, "station");
+    const int st = station >= 0 ? t->column(station) : -1;
     for (const auto& row : t->rows) {
       if (!only_stations.empty() && st >= 0 &&
           std::find(only_stations.begin(), only_stations.end(), int(number(row[std::size_t(st)]))) == only_stations.end())
@@ -117,14 +145,14 @@ void groupRows(std::ostream& os, const std::vector<RunRecord>& recs, const std::
 }
 
 /// The determinant from the listing's sign and log10 |D| columns.
-void determinants(std::ostream& os, const std::vector<RunRecord>& recs, const SpeedGroup& g) {
+void determinants(std::ostream& os, const Runs& runs, std::size_t gi, const SpeedGroup& g) {
   os << std::setw(14) << "speed (rpm)" << std::setw(16) << "frequency (Hz)" << std::setw(18) << "co-rotational"
      << std::setw(18) << "counter-rot." << "\n";
   bool any = false;
-  for (const ResultTable* t : tables(recs, "level1_listing")) {
-    const int sp = column(*t, "speed"), fr = column(*t, "frequency"), s1 = column(*t, "D+ sign"),
-              l1 = column(*t, "log10|D+|"), s2 = column(*t, "D- sign"), l2 = column(*t, "log10|D-|");
-    if (sp < 0 || fr < 0 || s1 < 0 || l1 < 0 || s2 < 0 || l2 < 0) continue;
+  using namespace tables::level1_listing;
+  for (const ResultTable* t : tables(runs, spec(), gi, g.lrun == 0)) {
+    const int sp = t->column(Speed), fr = t->column(Frequency), s1 = t->column(DPlusSign), l1 = t->column(DPlusLog),
+              s2 = t->column(DMinusSign), l2 = t->column(DMinusLog);
     for (const auto& row : t->rows) {
       const double s = number(row[std::size_t(sp)]), f = number(row[std::size_t(fr)]);
       bool in = g.lrun == 1 ? within(s, g.lo, g.points == 1 ? g.lo : g.hi) : within(s, g.lo, g.lo);
@@ -143,7 +171,7 @@ void determinants(std::ostream& os, const std::vector<RunRecord>& recs, const Sp
   if (!any) os << "  (no listing rows for this group)\n";
 }
 
-void rotorItems(const Deck& d, const std::vector<RunRecord>& recs, std::ostream& os) {
+void rotorItems(const Deck& d, const Runs& runs, std::ostream& os) {
   item(os, "1.0", d.title);
   os << "  IDENT " << d.ident << "\n  SHAFT SEGMENTS " << d.lseg << "    SHAFT MATERIALS " << d.lmat
      << "    LUMPED INERTIA STATIONS " << d.lmas << "    BEARINGS " << d.lbea << "\n";
@@ -166,13 +194,13 @@ void rotorItems(const Deck& d, const std::vector<RunRecord>& recs, std::ostream&
        << "    " << e12(m.offset) << "\n";
   if (d.lbea > 0) {
     item(os, "5.0", "BEARING LOAD DISTRIBUTION (static: gravity and misalignment)");
-    const auto st = tables(recs, "static_loads");
+    const auto st = runs.records.empty() ? std::vector<const ResultTable*>{} : runs.records.front().tablesOf(tables::static_loads::spec());
     if (st.empty()) os << "  (static_loads was not run)\n";
     else {
+      using namespace tables::static_loads;
       const ResultTable& t = *st.front();
-      std::vector<int> cols;
-      for (std::size_t i = 0; i < t.columns.size(); ++i)
-        if (t.columns[i].name.rfind("deflection", 0) != 0) cols.push_back(int(i));  // the report: loads and moments
+      std::vector<int> cols;  // the report: loads and moments
+      for (int c : {Bearing, Station, LoadX, LoadY, MomentX, MomentY}) cols.push_back(t.column(c));
       for (int i : cols) {
         const auto& c = t.columns[std::size_t(i)];
         os << std::setw(20) << (c.name + (c.unit.empty() ? "" : " (" + c.unit + ")"));
@@ -214,7 +242,7 @@ const char* runMode(int irun) {
   }
 }
 
-void levelOneItems(const Deck& d, const std::vector<RunRecord>& recs, std::ostream& os) {
+void levelOneItems(const Deck& d, const Runs& runs, std::ostream& os) {
   item(os, "6.0", "NUMBER OF SPEED GROUPS " + std::to_string(d.ncase));
   item(os, "7.0", std::string("TYPE OF VIBRATION: ") + (d.ltyp == 1 ? "TORSION" : d.ltyp == 2 ? "BENDING" : "TORSION AND BENDING"));
   const auto z = [&] {
@@ -237,11 +265,13 @@ void levelOneItems(const Deck& d, const std::vector<RunRecord>& recs, std::ostre
     }
     if (d.ltyp != 1) {
       item(os, "11.0", "BENDING END DETERMINANTS");
-      determinants(os, recs, g);
+      determinants(os, runs, gi, g);
     }
     if (d.ltyp != 2 && g.lrun == 0) {
       item(os, "12.0", "TORSIONAL END STIFFNESS");
-      groupRows(os, recs, "holzer_listing", g, {{"frequency", "Hz"}, {"end torque", ""}, {"sign change", ""}},
+      using namespace tables::holzer_listing;
+      groupRows(os, runs, spec(), -1, Frequency, -1, gi, g,
+                {{"frequency", "Hz", Frequency}, {"end torque", "", EndTorque}, {"sign change", "", SignChange}},
                 "(holzer_listing was not run)");
     }
     if (d.ltyp != 1 && d.lpri == 0 && d.lbea > 0) {
@@ -272,7 +302,27 @@ void excitation(std::ostream& os, const Deck& d, std::size_t g, std::size_t comb
   }
 }
 
-void levelTwoItems(const Deck& d, const std::vector<RunRecord>& recs, std::ostream& os) {
+/// A response sweep's orbits at the action stations, against speed or frequency.
+void orbitRows(std::ostream& os, const Runs& runs, const TableSpecPtr& spec, std::size_t gi, const SpeedGroup& g, int x,
+               const char* x_name, const char* x_unit) {
+  using namespace tables::response;
+  groupRows(os, runs, spec, Speed, Frequency, -1, gi, g,
+            {{x_name, x_unit, x}, {"station", "", Station}, {"major", "in", Major}, {"minor", "in", Minor},
+             {"inclination", "deg", Inclination}, {"phase", "deg", Phase}, {"ellipticity", "-", Ellipticity}},
+            "(no response rows)");
+}
+
+/// The seed_newton iteration record of a damped analysis.
+void iterationRows(std::ostream& os, const Runs& runs, const TableSpecPtr& spec, std::size_t gi, const SpeedGroup& g,
+                   int igen) {
+  using namespace tables::damped_iterations;
+  groupRows(os, runs, spec, Speed, Frequency, -1, gi, g,
+            {{"iteration", "", Iteration}, {"frequency", "Hz", Frequency}, {"system damping", "", SystemDamping},
+             {"modal mass", "-", ModalMass}, {"zeta", "-", Zeta}, {"residue", "-", Residue}, {"D check", "-", DCheck}},
+            igen < 0 ? "(no iteration record)" : "(not requested: IGEN >= 0)");
+}
+
+void levelTwoItems(const Deck& d, const Runs& runs, std::ostream& os) {
   const auto& c = d.control;
   item(os, "14.0", "CALCULATION SUMMARY");
   os << "  " << d.ident << "  " << d.title << "\n  LEVEL II RUN MODE: " << runMode(c.irun) << "\n";
@@ -313,31 +363,50 @@ void levelTwoItems(const Deck& d, const std::vector<RunRecord>& recs, std::ostre
     switch (c.irun) {
       case 1:
         item(os, "18.0", "CRITICAL SPEED CALCULATION (co-rotational roots)");
-        groupRows(os, recs, "critical_speeds", g, {{"mode", ""}, {"speed", "rpm"}, {"frequency", "Hz"}}, "NO CRITICAL SPEED IN THIS GROUP");
+        {
+          using namespace tables::critical_speeds;
+          groupRows(os, runs, spec(), Speed, Frequency, -1, gi, g,
+                    {{"mode", "", Mode}, {"speed", "rpm", Speed}, {"frequency", "Hz", Frequency}}, "NO CRITICAL SPEED IN THIS GROUP");
+        }
         os << "  MODE SHAPES AT THE ACTION STATIONS (normalised to the largest deflection)\n";
-        groupRows(os, recs, "critical_speed_shapes", g, {{"frequency", "Hz"}, {"station", ""}, {"z", "in"}, {"deflection", "-"}, {"slope", ""}},
-                  "(no mode shapes)", d.action_stations);
+        {
+          using namespace tables::mode_shapes;
+          groupRows(os, runs, criticalSpec(), Speed, Frequency, Station, gi, g,
+                    {{"frequency", "Hz", Frequency}, {"station", "", Station}, {"z", "in", Z}, {"deflection", "-", Deflection},
+                     {"slope", "", Slope}},
+                    "(no mode shapes)", d.action_stations);
+        }
         break;
       case 2:
         item(os, "19.1", "UNBALANCE RESPONSE: EXCITATION AND RESPONSE ORBITS");
         excitation(os, d, gi, 0, "in-oz, forward: F in phase, G leading by 90 deg");
-        groupRows(os, recs, "unbalance_response", g,
-                  {{"speed", "rpm"}, {"station", ""}, {"major", "in"}, {"minor", "in"}, {"inclination", "deg"}, {"phase", "deg"}, {"ellipticity", "-"}},
-                  "(no response rows)");
+        orbitRows(os, runs, tables::response::unbalance().orbits, gi, g, tables::response::Speed, "speed", "rpm");
         item(os, "19.2", "ITERATION RECORD");
-        groupRows(os, recs, "damped_critical_speeds_iterations", g,
-                  {{"iteration", ""}, {"frequency", "Hz"}, {"system damping", ""}, {"modal mass", "-"}, {"zeta", "-"}, {"residue", "-"}, {"D check", "-"}},
-                  c.igen < 0 ? "(no iteration record)" : "(not requested: IGEN >= 0)");
+        iterationRows(os, runs, tables::damped_iterations::criticalSpec(), gi, g, c.igen);
         item(os, "19.3", "DAMPED NATURAL MODES");
-        groupRows(os, recs, "damped_critical_speeds", g, {{"speed", "rpm"}, {"frequency", "Hz"}, {"zeta", "-"}, {"system damping", ""}},
-                  c.igen == 0 ? "(not requested: IGEN = 0)" : "(no damped mode found)");
+        {
+          using namespace tables::damped_modes;
+          groupRows(os, runs, criticalSpec(), Speed, Frequency, -1, gi, g,
+                    {{"speed", "rpm", Speed}, {"frequency", "Hz", Frequency}, {"zeta", "-", Zeta}, {"system damping", "", SystemDamping}},
+                    c.igen == 0 ? "(not requested: IGEN = 0)" : "(no damped mode found)");
+        }
         break;
       case 3:
         item(os, "20.0", "ASYNCHRONOUS RESONANCE");
-        groupRows(os, recs, "resonances", g, {{"speed", "rpm"}, {"whirl", ""}, {"mode", ""}, {"frequency", "Hz"}}, "NO RESONANCE IN THIS GROUP");
+        {
+          using namespace tables::resonances;
+          groupRows(os, runs, spec(), Speed, Frequency, -1, gi, g,
+                    {{"speed", "rpm", Speed}, {"whirl", "", Whirl}, {"mode", "", Mode}, {"frequency", "Hz", Frequency}},
+                    "NO RESONANCE IN THIS GROUP");
+        }
         os << "  MODE SHAPES\n";
-        groupRows(os, recs, "resonance_orbits", g,
-                  {{"frequency", "Hz"}, {"station", ""}, {"dof", ""}, {"major", "-"}, {"minor", "-"}, {"phase", "deg"}}, "(no mode shapes)");
+        {
+          using namespace tables::resonance_orbits;
+          groupRows(os, runs, spec(), Speed, Frequency, -1, gi, g,
+                    {{"frequency", "Hz", Frequency}, {"station", "", Station}, {"dof", "", Dof}, {"major", "-", Major},
+                     {"minor", "-", Minor}, {"phase", "deg", Phase}},
+                    "(no mode shapes)");
+        }
         break;
       default:
         if (c.irun == 4) {
@@ -349,29 +418,35 @@ void levelTwoItems(const Deck& d, const std::vector<RunRecord>& recs, std::ostre
                                                       : "lb or in-lb; 1 = forward, 2 = backward whirl");
             first += std::size_t(f.points);
           }
-          groupRows(os, recs, "asynchronous_response", g,
-                    {{"frequency", "Hz"}, {"station", ""}, {"major", "in"}, {"minor", "in"}, {"inclination", "deg"}, {"phase", "deg"}, {"ellipticity", "-"}},
-                    "(no response rows)");
+          orbitRows(os, runs, tables::response::asynchronous().orbits, gi, g, tables::response::Frequency, "frequency", "Hz");
         }
         item(os, c.irun == 4 ? "21.2" : "22.0", "ITERATION RECORD");
-        groupRows(os, recs, "damped_modes_iterations", g,
-                  {{"iteration", ""}, {"frequency", "Hz"}, {"system damping", ""}, {"modal mass", "-"}, {"zeta", "-"}, {"residue", "-"}, {"D check", "-"}},
-                  c.igen < 0 ? "(no iteration record)" : "(not requested: IGEN >= 0)");
+        iterationRows(os, runs, tables::damped_iterations::spec(), gi, g, c.igen);
         item(os, c.irun == 4 ? "21.3" : "22.0", "DAMPED NATURAL MODES (stability: zeta < 0 unstable)");
-        groupRows(os, recs, "damped_modes", g, {{"whirl", ""}, {"frequency", "Hz"}, {"zeta", "-"}, {"log decrement", "-"}, {"stability", ""}},
-                  c.igen == 0 ? "(not requested: IGEN = 0)" : "(no damped mode found)");
+        {
+          using namespace tables::damped_modes;
+          groupRows(os, runs, spec(), Speed, Frequency, -1, gi, g,
+                    {{"whirl", "", Whirl}, {"frequency", "Hz", Frequency}, {"zeta", "-", Zeta}, {"log decrement", "-", LogDecrement},
+                     {"stability", "", Stability}},
+                    c.igen == 0 ? "(not requested: IGEN = 0)" : "(no damped mode found)");
+        }
     }
   }
 }
 
 }  // namespace
 
-void printReportLayout(const Deck& d, const std::vector<RunRecord>& records, std::ostream& out) {
+void printReportLayout(const Deck& d, const std::vector<RunRecord>& records, const std::vector<std::vector<int>>& part_groups,
+                       std::ostream& out) {
+  Runs runs{records, std::vector<std::size_t>(d.groups.size(), 0)};
+  for (std::size_t k = 0; k < part_groups.size(); ++k)
+    for (int g : part_groups[k])
+      if (g >= 1 && std::size_t(g) <= d.groups.size()) runs.part_of_group[std::size_t(g - 1)] = k;
   out << "Whirl results in the layout of AFAPL-TR-78-6 Part I (output items of Sec. 3.3); Whirl's own tables are in "
          "whirl-report.txt and the CSV files\n";
-  rotorItems(d, records, out);
-  levelOneItems(d, records, out);
-  if (d.has_level2) levelTwoItems(d, records, out);
+  rotorItems(d, runs, out);
+  levelOneItems(d, runs, out);
+  if (d.has_level2) levelTwoItems(d, runs, out);
   for (const auto& r : records)
     for (const auto& w : r.warnings) out << "  ATTENTION: " << w << "\n";
 }

@@ -12,7 +12,10 @@
 
 namespace whirl::deck {
 
-/// `records`: one per part of the deck (in order), as runStudy returned them.
-void printReportLayout(const Deck& d, const std::vector<app::RunRecord>& records, std::ostream& out);
+/// `records`: one per part of the deck (in order), as runStudy returned them; `part_groups[k]`:
+/// the deck's speed groups (1-based) part k computed. A group's rows come from its own part only
+/// (and, for an asynchronous group, from its own analysis instance).
+void printReportLayout(const Deck& d, const std::vector<app::RunRecord>& records,
+                       const std::vector<std::vector<int>>& part_groups, std::ostream& out);
 
 }  // namespace whirl::deck
