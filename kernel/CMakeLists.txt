@@ -4,7 +4,8 @@
 #   rotor/    whirl::rotor    the rotor model and its analyses (impedance method, damped, torsion)
 #   isolator/ whirl::isolator the six-degree-of-freedom isolated mass and its analyses
 #   io/       whirl::io       model and study files, time histories, result writers, decks
-#   study/    whirl::study    a study run, the built-in analyses' registration, comparisons
+#   study/    whirl::study    a study run, the built-in analyses' registration, comparisons, decks
+#   report/   whirl::report   figures through gnuplot, the HTML report, results read back
 # None of them includes a plugin header; each library's include/ and src/ mirror each other.
 # whirl::kernel is the set of all of them (what tests and the program link).
 include(CMakePackageConfigHelpers)
@@ -32,10 +33,11 @@ add_subdirectory(rotor)
 add_subdirectory(isolator)
 add_subdirectory(io)
 add_subdirectory(study)
+add_subdirectory(report)
 
 add_library(whirl_kernel INTERFACE)
 add_library(whirl::kernel ALIAS whirl_kernel)
-target_link_libraries(whirl_kernel INTERFACE whirl_sdk whirl_rotor whirl_isolator whirl_io whirl_study)
+target_link_libraries(whirl_kernel INTERFACE whirl_sdk whirl_rotor whirl_isolator whirl_io whirl_study whirl_report)
 set_target_properties(whirl_kernel PROPERTIES EXPORT_NAME kernel)
 install(TARGETS whirl_kernel EXPORT WhirlTargets)
 

@@ -9,13 +9,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "Study.hpp"
+#include "StudySupport.hpp"
 #include "TestSupport.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace fs = std::filesystem;
 using namespace whirl;
-using namespace whirl::app;
+using namespace whirl::test;
 
 namespace {
 

@@ -9,13 +9,15 @@
 #include <sstream>
 
 #include "Commands.hpp"
-#include "ParamText.hpp"
-#include "Study.hpp"
+#include "whirl/core/NumberText.hpp"
+#include "whirl/core/ParamText.hpp"
+#include "whirl/rotor/Pedestal.hpp"
+#include "StudySupport.hpp"
 #include "TestSupport.hpp"
 
 namespace fs = std::filesystem;
 using namespace whirl;
-using namespace whirl::app;
+using namespace whirl::test;
 
 namespace {
 
@@ -143,14 +145,14 @@ TEST(StudyReport, PedestalWithUnits) {
 // `whirl plugins`: defaults such as the Newton search's relative_tolerance = 1e-12 were printed
 // with 17 digits ("9.9999999999999998e-13"); now the shortest text that reads back exactly.
 TEST(StudyReport, PluginListingDefaultsShortestRoundTrip) {
-  EXPECT_EQ(shortestText(1e-12), "1e-12");
-  EXPECT_EQ(shortestText(0.52), "0.52");
-  EXPECT_EQ(shortestText(2.08e11), "2.08e+11");
+  EXPECT_EQ(whirl::shortest(1e-12), "1e-12");
+  EXPECT_EQ(whirl::shortest(0.52), "0.52");
+  EXPECT_EQ(whirl::shortest(2.08e11), "2.08e+11");
   for (double v : {0.1, 1.0 / 3.0, 386.08858267716535, 6.02214076e23, -2.5e-300}) {
-    EXPECT_EQ(std::strtod(shortestText(v).c_str(), nullptr), v) << shortestText(v);  // round trip, bit for bit
+    EXPECT_EQ(std::strtod(whirl::shortest(v).c_str(), nullptr), v) << whirl::shortest(v);  // round trip, bit for bit
   }
   std::ostringstream out, err;
-  ASSERT_EQ(runCommandLine({"plugins"}, out, err), 0) << err.str();
+  ASSERT_EQ(whirl::app::runCommandLine({"plugins"}, out, err), 0) << err.str();
   const std::string text = out.str();
   EXPECT_NE(text.find("relative_tolerance   real     default 1e-12 "), std::string::npos) << text;
   EXPECT_NE(text.find("default 0.52 "), std::string::npos) << text;

@@ -9,15 +9,15 @@
 #include <set>
 #include <sstream>
 
-#include "Settings.hpp"
-#include "Study.hpp"
+
+#include "StudySupport.hpp"
 #include "TestSupport.hpp"
 #include "whirl/rotor/Sweep.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace fs = std::filesystem;
 using whirl::InputError;
-using namespace whirl::app;
+using namespace whirl::test;
 
 namespace {
 

@@ -2,7 +2,7 @@
 // E10.4 (implied point 4 digits from the right), exponents E/D/sign-only, blanks.
 #include <gtest/gtest.h>
 
-#include "deck/CardFields.hpp"
+#include "whirl/io/deck/CardFields.hpp"
 #include "whirl/core/Error.hpp"
 
 using namespace whirl;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "DeckTestSupport.hpp"
-#include "deck/DeckReader.hpp"
+#include "whirl/io/deck/DeckReader.hpp"
 
 using namespace whirl;
 using namespace whirl::deck;

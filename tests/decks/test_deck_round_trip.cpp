@@ -8,11 +8,11 @@
 
 #include "DeckTestSupport.hpp"
 #include "TestSupport.hpp"
-#include "deck/DeckReader.hpp"
-#include "deck/DeckToWhirl.hpp"
-#include "deck/DeckWriter.hpp"
-#include "deck/WhirlInput.hpp"
-#include "deck/WhirlToDeck.hpp"
+#include "whirl/io/deck/DeckReader.hpp"
+#include "whirl/io/deck/DeckToWhirl.hpp"
+#include "whirl/io/deck/DeckWriter.hpp"
+#include "whirl/io/deck/WhirlInput.hpp"
+#include "whirl/io/deck/WhirlToDeck.hpp"
 #include "whirl/io/ModelReader.hpp"
 
 using namespace whirl;
@@ -249,7 +249,7 @@ code = 3
 )";
   auto write = [](const std::string& model, const std::vector<std::pair<std::string, std::string>>& study) {
     const RotorModel m = readModelText(model, "m.toml");
-    app::Settings s;
+    StudySettings s;
     for (const auto& [k, v] : study) s.set(k, v, "study key " + k);
     WhirlSource src;
     src.model = &m;

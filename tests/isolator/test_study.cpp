@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <sstream>
 
-#include "Study.hpp"
+#include "StudySupport.hpp"
 #include "IsolatorTestSupport.hpp"
 #include "TestSupport.hpp"
 
 using namespace whirl;
-using namespace whirl::app;
+using namespace whirl::test;
 using namespace whirl::isolator::test;
 namespace fs = std::filesystem;
 

@@ -59,13 +59,18 @@ class Progress {
 /// The library's Progress (whirl/analysis/Analysis.hpp) as terminal bars: one bar per task.
 class TerminalProgress final : public whirl::Progress {
  public:
-  void begin(const std::string& label, std::size_t total) override { bar_ = std::make_unique<app::Progress>(label, total); }
+  /// `enabled` false: draws nothing (e.g. stdout is redirected).
+  explicit TerminalProgress(bool enabled = true) : enabled_(enabled) {}
+  void begin(const std::string& label, std::size_t total) override {
+    if (enabled_) bar_ = std::make_unique<app::Progress>(label, total);
+  }
   void update(std::size_t done, std::size_t total) override {
     if (bar_) bar_->update(done, total);
   }
   void end() override { bar_.reset(); }
 
  private:
+  bool enabled_;
   std::unique_ptr<app::Progress> bar_;
 };
 

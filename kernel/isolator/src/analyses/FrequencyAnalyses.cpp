@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "../figures/IsolatorFigures.hpp"
 #include "Analyses.hpp"
 #include "Support.hpp"
 #include "whirl/isolator/BasePsd.hpp"
@@ -285,6 +286,7 @@ AnalysisInfo transmissibilityInfo() {
   a.schema.integer("points", 1000, "number of frequencies", 2, 10000000);
   a.schema.text("spacing", "log", {"log", "linear"}, "frequency spacing");
   a.tables = {tables::transmissibility::curve(), tables::transmissibility::peaks()};
+  a.figures = isolator_figures::transmissibilityFigures;
   return a;
 }
 
@@ -311,6 +313,7 @@ AnalysisInfo randomInfo() {
   a.schema.real("tolerance", 1e-10, Quantity::Dimensionless, "relative accuracy of every mean square", 1e-14, 1e-3);
   a.schema.integer("points_per_octave", 24, "frequency resolution of the response PSD curves (random_psd.csv)", 1, 96);
   a.tables = {tables::random::rms(), tables::random::isolators(), tables::random::psd()};
+  a.figures = isolator_figures::randomFigures;
   return a;
 }
 

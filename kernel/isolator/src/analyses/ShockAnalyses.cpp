@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "../figures/IsolatorFigures.hpp"
 #include "Analyses.hpp"
 #include "Support.hpp"
 #include "whirl/isolator/BaseInput.hpp"
@@ -365,6 +366,7 @@ AnalysisInfo shockInfo(bool pulse) {
   const auto& s = pulse ? tables::shock::halfSine() : tables::shock::arbitrary();
   a.tables = {s.extremes, s.rotation, s.isolators, s.cross_check, s.history, s.history_solver, s.srs};
   a.reads = {"integrator", "srs", "output"};
+  a.figures = pulse ? isolator_figures::halfSineFigures : isolator_figures::arbitraryFigures;
   return a;
 }
 

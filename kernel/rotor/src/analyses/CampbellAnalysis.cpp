@@ -1,5 +1,6 @@
 // `campbell`: the Campbell diagram (whirl frequencies versus speed, modes followed by their
 // shape) and the exact crossings with the order lines (critical speeds).
+#include "../figures/Figures.hpp"
 #include "Analyses.hpp"
 #include "Support.hpp"
 #include "whirl/rotor/Campbell.hpp"
@@ -103,6 +104,7 @@ AnalysisInfo campbellInfo() {
   a.schema.integer("modes", 6, "curves per whirl sense", 1, 1000);
   a.schema.reals("orders", std::vector<double>{1.0}, Quantity::Dimensionless, "order lines (frequency = order x speed)");
   a.tables = {tables::campbell::spec(), tables::campbell_crossings::spec()};
+  a.figures = rotor_figures::campbellFigures;
   return a;
 }
 

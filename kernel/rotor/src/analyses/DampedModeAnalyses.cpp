@@ -4,6 +4,7 @@
 // damped strategy.
 #include <cmath>
 
+#include "../figures/Figures.hpp"
 #include "Analyses.hpp"
 #include "DampedContext.hpp"
 #include "whirl/rotor/Sweep.hpp"
@@ -259,6 +260,7 @@ AnalysisInfo dampedInfo(bool synchronous) {
     declareWhirl(s, "forward", "whirl senses searched when the bearings are isotropic");
     a.tables = {tables::damped_modes::criticalSpec(), tables::damped_shapes::criticalSpec(),
                 tables::damped_iterations::criticalSpec(), tables::damped_cross_check::criticalSpec()};
+    a.figures = rotor_figures::dampedCriticalSpeedFigures;
   } else {
     a.key = "damped_modes";
     a.description = "damped natural modes and stability in frequency windows at fixed speeds (Level II, damped bearings)";
@@ -268,6 +270,7 @@ AnalysisInfo dampedInfo(bool synchronous) {
     declareWhirl(s, "both", "whirl senses searched when the bearings are isotropic");
     a.tables = {tables::damped_modes::spec(), tables::damped_shapes::spec(), tables::damped_iterations::spec(),
                 tables::damped_cross_check::spec()};
+    a.figures = rotor_figures::dampedModeFigures;
   }
   // the sweep declared "points" for groups; in the windows form it is the points per window
   s.integer("modes", 1, "modes sought per window (the seed's IGEN)", 1, 50);

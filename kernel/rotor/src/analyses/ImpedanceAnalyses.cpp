@@ -4,6 +4,7 @@
 // run's Level I (RotorSystem::levelOne).
 #include <Eigen/LU>
 
+#include "../figures/Figures.hpp"
 #include "Analyses.hpp"
 #include "Support.hpp"
 #include "whirl/core/WideReal.hpp"
@@ -227,6 +228,7 @@ AnalysisInfo levelOneListingInfo() {
   declareSweep(a.schema, SweepAxis::Speed, kListingSpeeds);
   declareSweep(a.schema, SweepAxis::Frequency, kListingFrequencies);
   a.tables = {tables::level1_listing::spec()};
+  a.figures = rotor_figures::levelOneFigures;
   a.reads = {"level1"};
   return a;
 }

@@ -5,6 +5,7 @@
 
 #include <limits>
 
+#include "../figures/Figures.hpp"
 #include "Analyses.hpp"
 #include "Support.hpp"
 #include "whirl/rotor/Sweep.hpp"
@@ -183,6 +184,7 @@ AnalysisInfo naturalFrequenciesInfo() {
   declareWhirl(a.schema, "both");
   a.schema.boolean("mode_shapes", true, "write the mode shapes at the stations (mode_shapes.csv)");
   a.tables = {tables::natural_frequencies::spec(), tables::mode_shapes::spec()};
+  a.figures = rotor_figures::naturalFrequencyFigures;
   return a;
 }
 
@@ -196,6 +198,7 @@ AnalysisInfo criticalSpeedsInfo() {
                 0.0);
   a.schema.boolean("mode_shapes", true, "write the critical-speed mode shapes (critical_speed_shapes.csv)");
   a.tables = {tables::critical_speeds::spec(), tables::mode_shapes::criticalSpec()};
+  a.figures = rotor_figures::criticalSpeedFigures;
   return a;
 }
 

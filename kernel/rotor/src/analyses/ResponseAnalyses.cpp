@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 
+#include "../figures/Figures.hpp"
 #include "Analyses.hpp"
 #include "DampedContext.hpp"
 #include "whirl/rotor/Sweep.hpp"
@@ -273,6 +274,7 @@ AnalysisInfo unbalanceResponseInfo() {
   declareRevisions(a.schema);
   const auto& t = tables::response::unbalance();
   a.tables = {t.orbits, t.bearing_forces, t.peaks, t.resonances, t.along};
+  a.figures = rotor_figures::unbalanceFigures;
   a.reads = {"damped_search", "level2"};
   return a;
 }
@@ -294,6 +296,7 @@ AnalysisInfo asynchronousResponseInfo() {
   declareRevisions(a.schema);
   const auto& t = tables::response::asynchronous();
   a.tables = {t.orbits, t.bearing_forces, t.peaks, t.resonances, t.along};
+  a.figures = rotor_figures::asynchronousResponseFigures;
   a.reads = {"damped_search", "level2"};
   return a;
 }

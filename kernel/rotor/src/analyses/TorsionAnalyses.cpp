@@ -4,6 +4,7 @@
 // and at every station).
 #include <algorithm>
 
+#include "../figures/Figures.hpp"
 #include "Analyses.hpp"
 #include "Support.hpp"
 #include "whirl/rotor/TorsionalModes.hpp"
@@ -249,6 +250,7 @@ AnalysisInfo torsionalFrequenciesInfo() {
   declareGrid(a.schema);
   a.schema.boolean("mode_shapes", true, "write the torsional mode shapes (torsional_mode_shapes.csv)");
   a.tables = {tables::torsional_frequencies::spec(), tables::torsional_mode_shapes::spec()};
+  a.figures = rotor_figures::torsionalFrequencyFigures;
   return a;
 }
 
@@ -259,6 +261,7 @@ AnalysisInfo holzerListingInfo() {
   a.system = "rotor";
   declareGrid(a.schema);
   a.tables = {tables::holzer_listing::spec()};
+  a.figures = rotor_figures::holzerFigures;
   return a;
 }
 
@@ -271,6 +274,7 @@ AnalysisInfo torsionalResponseInfo() {
   a.schema.reals("load_stations", std::vector<double>{}, Quantity::Dimensionless,
                  "stations of the unit torques (torsional action stations; empty: every one)");
   a.tables = {tables::torsional_mobility::spec(), tables::torsional_response::spec()};
+  a.figures = rotor_figures::torsionalResponseFigures;
   return a;
 }
 

@@ -17,6 +17,11 @@ class Silent final : public Progress {
 };
 }  // namespace
 
+std::string figureName(const std::string& base, const Table& table) {
+  const auto at = table.name.find('@');
+  return at == std::string::npos ? base : base + table.name.substr(at);
+}
+
 Progress& silentProgress() {
   static Silent s;
   return s;

@@ -78,13 +78,22 @@ std::vector<int> Table::columns_of(int spec_column) const {
 
 Table makeTable(const TableSpecPtr& spec, const Units& units, const std::map<std::string, std::string>& fields,
                 const std::vector<int>& include) {
+  return makeTable(spec, units, fields, {}, include);
+}
+
+Table makeTable(const TableSpecPtr& spec, const Units& units, const std::map<std::string, std::string>& fields,
+                const std::map<int, std::vector<std::string>>& repeated, const std::vector<int>& include) {
   Table t;
   t.spec = spec;
   t.name = fill(spec->name, fields);
   t.title = fill(spec->title, fields);
   for (std::size_t c = 0; c < spec->columns.size(); ++c) {
     const ColumnSpec& cs = spec->columns[c];
-    if (cs.repeated) continue;
+    if (cs.repeated) {
+      if (const auto it = repeated.find(int(c)); it != repeated.end())
+        for (const auto& n : it->second) t.columns.push_back(Column{n, cs.unit.label(units), cs.precision, int(c)});
+      continue;
+    }
     if (cs.optional && std::find(include.begin(), include.end(), int(c)) == include.end()) continue;
     t.columns.push_back(Column{fill(cs.name, fields), cs.unit.label(units), cs.precision, int(c)});
   }

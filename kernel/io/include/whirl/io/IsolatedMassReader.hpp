@@ -15,7 +15,7 @@
 
 namespace whirl::isolator {
 
-struct StudyEntry {
+struct WHIRL_API StudyEntry {
   std::string key;       ///< "section.key"
   std::string value;     ///< as text
   std::string origin;    ///< "model.toml:12: key study.sine.axis"

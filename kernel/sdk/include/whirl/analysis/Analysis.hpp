@@ -94,14 +94,20 @@ class WHIRL_API Analysis {
   virtual Results run(const AnalysisSystem& system, Progress& progress) const = 0;
 };
 
+class RotorModel;  // whirl/rotor/RotorModel.hpp (the figures of rotor analyses include it)
+
 /// What the figures of an analysis see: every table of the run (figures may combine tables
-/// of several analyses), its output units, and the model if it could be read.
+/// of several analyses; an analysis run as instances has one table per instance), its output
+/// units, and the rotor model of a rotor run if it is known (bearing and disk markers).
 struct FigureInput {
   const Results& results;
   const Units& units;
-  const AnalysisSystem* system = nullptr;  ///< the run's system (null when drawing from files)
-  const void* model = nullptr;             ///< the model read back from its file (RotorModel for rotor runs)
+  const RotorModel* rotor = nullptr;
 };
+
+/// The name of a figure of `table`: `base`, with the table's instance label ("@label") if it
+/// has one, so the figures of instances never overwrite each other.
+WHIRL_API std::string figureName(const std::string& base, const Table& table);
 using FigureMaker = std::function<std::vector<Figure>(const FigureInput&)>;
 
 /// The registration of an analysis: PluginInfo (kind "analysis", key, description, source,

@@ -126,6 +126,10 @@ struct WHIRL_API Table {
 WHIRL_API Table makeTable(const TableSpecPtr& spec, const Units& units,
                           const std::map<std::string, std::string>& fields = {},
                           const std::vector<int>& include = {});
+/// The same with the instances of repeated columns at their declared place: `repeated` maps a
+/// repeated column's declared index to the names of its instances.
+WHIRL_API Table makeTable(const TableSpecPtr& spec, const Units& units, const std::map<std::string, std::string>& fields,
+                          const std::map<int, std::vector<std::string>>& repeated, const std::vector<int>& include = {});
 /// Appends an instance of declared column `spec_column` named `name` (a repeated column).
 WHIRL_API void addColumn(Table& t, const Units& units, int spec_column, const std::string& name);
 

@@ -1,0 +1,34 @@
+#pragma once
+/// @file Convert.hpp
+/// `whirl convert`: a deck of the seed report -> Whirl model and study files (one pair per
+/// part: speed groups with different bearing data), and Whirl models with their studies -> a deck.
+#include <string>
+#include <vector>
+
+#include "whirl/core/Export.hpp"
+#include "whirl/plugin/Registry.hpp"
+
+namespace whirl::deck {
+
+/// A part written by convertDeck: its model and study files and the deck's speed groups in it.
+struct ConvertedPart {
+  std::string model, study;
+  std::vector<int> groups;
+};
+
+/// Converts deck file `deck` into MODEL.toml + MODEL.ini (parts after the first:
+/// MODEL-2.toml, ...). InputError naming file, line and card for a bad deck.
+WHIRL_API std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::string& model);
+
+/// The deck of Whirl models (each with its study: `study` for a single model, else MODEL.ini
+/// or study.ini beside it), checked to read back.
+WHIRL_API std::string convertToDeck(const std::vector<std::string>& models, const std::string& study,
+                                    const std::vector<std::string>& overrides, const Registry& registry);
+
+/// The study of a model given on the command line: `given`, else MODEL.ini, else study.ini beside it.
+WHIRL_API std::string studyOf(const std::string& model, const std::string& given);
+
+/// Writes `text` into `path` (creating its folder); InputError if it cannot.
+WHIRL_API void writeTextFile(const std::string& path, const std::string& text);
+
+}  // namespace whirl::deck
