@@ -9,6 +9,7 @@
 
 #include "whirl/core/Error.hpp"
 #include "whirl/linalg/NaturalSpline.hpp"
+#include "whirl/core/NumberText.hpp"
 
 #include "DeterminantAndCofactors.hpp"
 
@@ -19,12 +20,7 @@ namespace {
 const Complex kI(0.0, 1.0);
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-std::string num(double v, int digits = 7) {
-  std::ostringstream o;
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int digits = 7) { return significant(v, digits); }
 std::string hz(double nu) { return num(nu / kTwoPi) + " Hz"; }
 
 struct WPair {

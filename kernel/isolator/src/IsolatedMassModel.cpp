@@ -6,17 +6,13 @@
 #include <Eigen/Eigenvalues>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace whirl::isolator {
 
 namespace {
 
-std::string show(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string show(double v) { return significant(v, 10); }
 
 void checkTriple(const Vector3d& v, const std::string& what, const Isolator& iso, const std::string& src) {
   for (int i = 0; i < 3; ++i) {

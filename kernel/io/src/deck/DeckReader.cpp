@@ -7,6 +7,7 @@
 #include "whirl/io/deck/CardLayout.hpp"
 #include "whirl/io/deck/CardStream.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace whirl::deck {
 
@@ -15,12 +16,7 @@ namespace {
 namespace L = layout;
 using std::to_string;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return significant(v, 10); }
 
 /// Reads the cards in the order the report's program reads them.
 class Reader {

@@ -1,4 +1,5 @@
 #include "whirl/study/compare/MarkdownTable.hpp"
+#include "whirl/core/NumberText.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,12 +15,7 @@ std::string escape(const std::string& s) {
 }
 
 std::string show(const Cell& cell, int precision) {
-  char buf[48];
-  if (const auto* d = std::get_if<double>(&cell)) {
-    if (!std::isfinite(*d)) return "";
-    std::snprintf(buf, sizeof buf, "%.*g", precision, *d);
-    return buf;
-  }
+  if (const auto* d = std::get_if<double>(&cell)) return std::isfinite(*d) ? significant(*d, precision) : "";
   if (const auto* i = std::get_if<long>(&cell)) return std::to_string(*i);
   return escape(std::get<std::string>(cell));
 }

@@ -1,5 +1,7 @@
 #include "whirl/study/compare/ResultValues.hpp"
 
+#include "whirl/core/NumberText.hpp"
+
 #include <cstdio>
 #include <map>
 
@@ -9,10 +11,8 @@ namespace {
 
 std::string text(const Cell& cell, const std::string& unit) {
   if (const auto* s = std::get_if<std::string>(&cell)) return *s;
-  char buf[40];
-  if (const auto* i = std::get_if<long>(&cell)) std::snprintf(buf, sizeof buf, "%ld", *i);
-  else std::snprintf(buf, sizeof buf, "%.10g", std::get<double>(cell));
-  return std::string(buf) + (unit.empty() || unit == "-" ? "" : " " + unit);
+  const std::string v = std::holds_alternative<long>(cell) ? std::to_string(std::get<long>(cell)) : significant(std::get<double>(cell), 10);
+  return v + (unit.empty() || unit == "-" ? "" : " " + unit);
 }
 
 bool number(const Cell& cell, double& v) {
