@@ -2,7 +2,8 @@
 // What a damped analysis keeps between prepare and run (not installed): its bearings (with the
 // section's Level-II revisions), their placements (level2.move / remove), the damped eigen
 // strategy of [damped_search] (and the other one for cross-checks), and Level I / Level II for
-// the highest frequency it needs, built at the first run.
+// the highest frequency it needs: the run's shared Level I (RotorSystem::levelOne), Level II of
+// its own bearings built at the first run.
 #include <memory>
 #include <string>
 
@@ -15,7 +16,8 @@ class DampedContext {
  public:
   /// In prepare: the bearings, placements and strategies of analysis `instance` (section `sec`).
   void prepare(RotorSystem& rotor, const std::map<std::string, RawParam>& revisions, const std::string& instance,
-               const std::string& sec, bool cross_check) {
+               const std::string& sec, bool cross_check, double nu_max) {
+    rotor.requestLevelOne(nu_max);
     bearings_ = rotor.bearingSet(revisions, instance);
     placements_ = rotor.placements(bearings_->view);
     checkLevelTwoInputs(rotor.model(), placements_);
@@ -27,12 +29,9 @@ class DampedContext {
     }
   }
 
-  /// Level II of this analysis for frequencies up to nu_max (built once).
-  const LevelTwo& levelTwo(const RotorSystem& rotor, double nu_max) const {
-    if (!l2_) {
-      l1_ = std::make_unique<LevelOne>(rotor.model(), rotor.element(), nu_max);
-      l2_ = std::make_unique<LevelTwo>(*l1_, placements_);
-    }
+  /// Level II of this analysis on the run's Level I (built once).
+  const LevelTwo& levelTwo(const RotorSystem& rotor) const {
+    if (!l2_) l2_ = std::make_unique<LevelTwo>(rotor.levelOne(), placements_);
     return *l2_;
   }
 
@@ -46,7 +45,6 @@ class DampedContext {
   std::vector<BearingPlacement> placements_;
   std::unique_ptr<DampedEigenStrategy> strategy_, other_;  // owned: a strategy may keep state between searches
   std::string strategy_key_, other_key_;
-  mutable std::unique_ptr<LevelOne> l1_;
   mutable std::unique_ptr<LevelTwo> l2_;
 };
 

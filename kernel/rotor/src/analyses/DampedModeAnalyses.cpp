@@ -132,7 +132,7 @@ class DampedModes final : public Analysis {
 
   void prepare(AnalysisSystem& system, const std::string& instance) override {
     auto& rotor = system.as<RotorSystem>(sec_);
-    ctx_.prepare(rotor, revisions_, instance, sec_, cross_);
+    ctx_.prepare(rotor, revisions_, instance, sec_, cross_, top_ * rq_.order);
     rq_.starts.clear();
     for (std::size_t i = 0; i < starts_.size(); i += 2)
       rq_.starts.push_back({hzToRadPerSec(starts_[i]), rotor.model().units.toSI(Quantity::Damping, starts_[i + 1])});
@@ -140,7 +140,7 @@ class DampedModes final : public Analysis {
 
   Results run(const AnalysisSystem& system, Progress& progress) const override {
     const auto& rotor = system.as<RotorSystem>(sec_);
-    const LevelTwo& l2 = ctx_.levelTwo(rotor, top_ * rq_.order);
+    const LevelTwo& l2 = ctx_.levelTwo(rotor);
     const Units& out = rotor.outputUnits();
     DampedModeRun run;
     {

@@ -165,13 +165,13 @@ class UnbalanceResponse final : public Analysis {
     ub_.clear();
     for (std::size_t i = 0; i < stations_.size(); ++i)
       ub_.push_back({station(model, stations_[i], "unbalance_response.stations"), factor * amounts_[i], phases_[i] / kDeg});
-    ctx_.prepare(rotor, revisions_, instance, kSec, false);
+    ctx_.prepare(rotor, revisions_, instance, kSec, false, speeds_.back());
     checkLoads(model, unbalanceLoads(ub_, 1.0), "study: unbalance_response.stations");
   }
 
   Results run(const AnalysisSystem& system, Progress& progress) const override {
     const auto& rotor = system.as<RotorSystem>(kSec);
-    const LevelTwo& l2 = ctx_.levelTwo(rotor, speeds_.back());
+    const LevelTwo& l2 = ctx_.levelTwo(rotor);
     Results r;
     r.line("Unbalance response (synchronous, " + std::to_string(speeds_.size()) + " speeds)");
     const auto& ub = ub_;
@@ -229,13 +229,13 @@ class AsynchronousResponse final : public Analysis {
         loads_.push_back(kind_ == "rotating" ? LateralLoad{stn, moment, a1, a2} : spaceFixedLoad(stn, moment, a1, a2));
       }
     }
-    ctx_.prepare(rotor, revisions_, instance, kSec, false);
+    ctx_.prepare(rotor, revisions_, instance, kSec, false, freqs_.back());
     checkLoads(model, loads_, "study: asynchronous_response");
   }
 
   Results run(const AnalysisSystem& system, Progress& progress) const override {
     const auto& rotor = system.as<RotorSystem>(kSec);
-    const LevelTwo& l2 = ctx_.levelTwo(rotor, freqs_.back());
+    const LevelTwo& l2 = ctx_.levelTwo(rotor);
     Results r;
     r.line("Asynchronous response at " + significant(radPerSecToRpm(spin_)) + " rpm (" + kind_ + " excitation, " +
            std::to_string(freqs_.size()) + " frequencies)");
