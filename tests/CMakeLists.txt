@@ -46,6 +46,9 @@ whirl_add_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli whirl)
 target_compile_definitions(test_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>")
 
+# docs/reference/ is generated from the registry; documented defaults are the declared ones.
+whirl_add_test(test_docs docs/test_docs.cpp)
+
 whirl_add_test(test_study cli/test_study_sweeps.cpp)
 target_link_libraries(test_study PRIVATE whirl_app)
 

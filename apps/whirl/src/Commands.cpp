@@ -10,7 +10,7 @@
 
 #include "Progress.hpp"
 #include "whirl/core/Error.hpp"
-#include "whirl/io/Listing.hpp"
+#include "whirl/study/Listing.hpp"
 #include "whirl/io/deck/Convert.hpp"
 #include "whirl/io/deck/DeckReader.hpp"
 #include "whirl/plugin/Registry.hpp"
@@ -37,8 +37,8 @@ const char* kUsage =
     "       whirl convert DECK [-o MODEL.toml]    (writes MODEL.toml and MODEL.ini)\n"
     "       whirl convert MODEL.toml... [-c STUDY.ini] --to deck [-o OUT.deck]\n"
     "       whirl report RESULTS_DIR [-o report.html] [--gnuplot PATH] [--pdf]\n"
-    "       whirl plugins [--plugin-dir DIR]...\n"
-    "       whirl analyses [NAME] [--plugin-dir DIR]...   (every analysis and its study keys)\n"
+    "       whirl plugins [--markdown] [--plugin-dir DIR]...\n"
+    "       whirl analyses [NAME] [--markdown] [--plugin-dir DIR]...   (every analysis and its study keys)\n"
     "       whirl help [COMMAND] | COMMAND --help | --version\n";
 
 struct UsageError : std::runtime_error {
@@ -125,12 +125,14 @@ Command reportCommand() {
 }
 
 Command listCommand(bool analyses) {
-  Command c{analyses ? "analyses" : "plugins", analyses ? "whirl analyses [NAME] [--plugin-dir DIR]..." : "whirl plugins [--plugin-dir DIR]...",
-            analyses ? "Lists every analysis (or one) with its study keys: type, default, unit, range, meaning; and its tables."
+  Command c{analyses ? "analyses" : "plugins", analyses ? "whirl analyses [NAME] [--markdown] [--plugin-dir DIR]..." : "whirl plugins [--markdown] [--plugin-dir DIR]...",
+            analyses ? "Lists every analysis (or one) with its study keys: type, default, unit, range, meaning; and its tables; "
+                       "then the shared study sections."
                      : "Lists every plugin with its parameters: type, default, unit, range, meaning; and the file it came from.",
             po::options_description("options"), {}};
-  if (analyses) c.options.add_options()("name", po::value<std::string>(), "one analysis");
-  c.options.add_options()("plugin-dir", po::value<std::vector<std::string>>()->composing(), "extra plugin folder");
+  if (analyses) c.options.add_options()("name", po::value<std::string>(), "one analysis or shared section");
+  c.options.add_options()("plugin-dir", po::value<std::vector<std::string>>()->composing(), "extra plugin folder")(
+      "markdown", po::bool_switch(), "write the reference document (docs/reference/) instead");
   if (analyses) c.positional.add("name", 1);
   return c;
 }
@@ -282,8 +284,9 @@ int list(bool analyses, const std::vector<std::string>& args, std::ostream& out)
   if (!vm) return 0;
   Registry registry;
   loadPlugins(registry, *vm);
-  if (analyses) listAnalyses(registry, out, one(*vm, "name"));
-  else listPlugins(registry, out);
+  const ListingFormat format = (*vm)["markdown"].as<bool>() ? ListingFormat::Markdown : ListingFormat::Text;
+  if (analyses) listAnalyses(registry, out, one(*vm, "name"), format);
+  else listPlugins(registry, out, format);
   return 0;
 }
 

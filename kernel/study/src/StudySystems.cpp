@@ -8,6 +8,7 @@
 #include "whirl/isolator/IsolatedMassSystem.hpp"
 #include "whirl/isolator/ShockSpectrum.hpp"
 #include "whirl/rotor/RotorSystem.hpp"
+#include "whirl/study/Sections.hpp"
 
 #ifndef WHIRL_VERSION
 #define WHIRL_VERSION "unknown"
@@ -19,12 +20,19 @@ namespace {
 
 bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
-/// A run-wide section validated against its declaration: unknown keys are errors naming the
+/// A shared section validated against its declaration (Sections.hpp): unknown keys are errors naming the
 /// keys it has.
-ParamSet section(const StudySettings& s, const std::string& name, const ParamSchema& schema, const Units& units) {
+ParamSet section(const StudySettings& s, const std::string& name, const Units& units) {
+  const ParamSchema& schema = studySection(name).schema;
   const RawParams raw = s.section(name);
   checkKeys(schema, raw, name);
   return schema.validate(raw, units, "study [" + name + "]");
+}
+
+/// The plugin key a selection section names (its declared default if the study gives none).
+std::string selected(const StudySettings& s, const std::string& name) {
+  const ParamSpec& key = studySection(name).schema.specs().front();
+  return s.text(name + "." + key.name, key.default_value.value_or(""));
 }
 
 }  // namespace
@@ -49,20 +57,13 @@ std::unique_ptr<AnalysisSystem> buildRotor(const Registry& registry, RotorModel 
                                            const std::string& units, const std::vector<std::string>& reads) {
   RotorSystemSettings rs;
   rs.output = outputUnits(units, model.units);
-  rs.element = {s.text("element.model", "euler_distributed"), s.section("element", {"model"}), "study [element]"};
-  rs.search = {s.text("search.method", "newton"), s.section("search", {"method"}), "study [search]"};
+  rs.element = {selected(s, "element"), s.section("element", {"model"}), "study [element]"};
+  rs.search = {selected(s, "search"), s.section("search", {"method"}), "study [search]"};
   if (contains(reads, "damped_search"))
-    rs.damped = {s.text("damped_search.method", "seed_newton"), s.section("damped_search", {"method"}), "study [damped_search]"};
-  if (contains(reads, "level1")) {
-    ParamSchema l1;
-    l1.text("cache", "", {}, "Level-I interim file kept between runs (the seed's Level I file); empty: none");
-    rs.level1_cache = section(s, "level1", l1, model.units).text("cache");
-  }
+    rs.damped = {selected(s, "damped_search"), s.section("damped_search", {"method"}), "study [damped_search]"};
+  if (contains(reads, "level1")) rs.level1_cache = section(s, "level1", model.units).text("cache");
   if (contains(reads, "level2")) {
-    ParamSchema l2;
-    l2.words("move", std::vector<std::string>{}, {}, "bearings moved to other action stations: NAME@STATION, ...");
-    l2.words("remove", std::vector<std::string>{}, {}, "bearings left out of Level II: NAME, ...");
-    const ParamSet p = section(s, "level2", l2, model.units);
+    const ParamSet p = section(s, "level2", model.units);
     rs.level2_move = p.words("move");
     rs.level2_remove = p.words("remove");
   }
@@ -77,12 +78,7 @@ std::unique_ptr<AnalysisSystem> buildIsolator(const Registry& registry, isolator
   IsolatedMassSettings is;
   is.output = outputUnits(units, mu);
   {  // [damping]: modal damping of the study, overriding the model's
-    ParamSchema d;
-    d.real("ratio", std::nullopt, Quantity::Dimensionless, "modal damping ratio of every mode");
-    d.reals("ratios", std::nullopt, Quantity::Dimensionless, "modal damping ratio per mode (ascending frequency)");
-    d.real("q", std::nullopt, Quantity::Dimensionless, "amplification Q of every mode (ratio = 1/(2Q))");
-    d.reals("qs", std::nullopt, Quantity::Dimensionless, "amplification Q per mode");
-    const ParamSet p = section(s, "damping", d, mu);
+    const ParamSet p = section(s, "damping", mu);
     const int given = int(p.has("ratio")) + int(p.has("ratios")) + int(p.has("q")) + int(p.has("qs"));
     if (given > 1) throw InputError("study [damping]: give one of ratio, ratios, q, qs");
     if (given == 1) {
@@ -96,22 +92,13 @@ std::unique_ptr<AnalysisSystem> buildIsolator(const Registry& registry, isolator
       m.modal_damping = spec;
     }
   }
-  {  // [srs]
-    ParamSchema sc;
-    sc.real("f_min_hz", 10.0, Quantity::Frequency, "lowest SRS natural frequency", 1e-6);
-    sc.real("f_max_hz", 2000.0, Quantity::Frequency, "highest SRS natural frequency", 1e-6);
-    sc.integer("points_per_octave", 6, "SRS frequencies per octave", 1, 96);
-    sc.real("q", 10.0, Quantity::Dimensionless, "amplification Q = 1/(2 zeta) of the SRS oscillators", 0.5000001, 1e6);
-    const ParamSet p = section(s, "srs", sc, mu);
+  {
+    const ParamSet p = section(s, "srs", mu);
     is.srs = SrsSettings{p.real("f_min_hz"), p.real("f_max_hz"), int(p.integer("points_per_octave")), p.real("q")};
     srsFrequencies(is.srs.f_min, is.srs.f_max, is.srs.points_per_octave);  // validate now
   }
-  {  // [output]
-    ParamSchema o;
-    o.boolean("histories", true, "write the shock time histories (CSV)");
-    is.write_histories = section(s, "output", o, mu).boolean("histories");
-  }
-  is.integrator = s.text("integrator.method", "cvode");
+  is.write_histories = section(s, "output", mu).boolean("histories");
+  is.integrator = selected(s, "integrator");
   is.integrator_params = s.section("integrator", {"method"});
   is.integrator_section = !s.section("integrator").empty();
   return std::make_unique<IsolatedMassSystem>(registry, std::move(m), std::move(is));

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/study/Sections.hpp"
 
 namespace whirl::compare {
 
@@ -60,10 +61,15 @@ const Selection* selectionOf(const std::string& key) {
 }  // namespace
 
 const std::vector<Selection>& pluginSections() {
-  static const std::vector<Selection> s{{"element", "model", "euler_distributed"},
-                                        {"search", "method", "newton"},
-                                        {"damped_search", "method", "seed_newton"},
-                                        {"integrator", "method", "cvode"}};
+  static const std::vector<Selection> s = [] {
+    std::vector<Selection> v;
+    for (const auto& sec : studySections()) {
+      if (sec.plugin_kind.empty()) continue;
+      const ParamSpec& key = sec.schema.specs().front();
+      v.push_back({sec.name, key.name, key.default_value.value_or("")});
+    }
+    return v;
+  }();
   return s;
 }
 
