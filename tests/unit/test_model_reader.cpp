@@ -87,3 +87,21 @@ TEST(ModelReader, ErrorsNameFileLineAndKey) {
   }
   EXPECT_THROW(readModelText("[model]\nunits = \"si\"\n", "none.toml"), InputError);  // no segments
 }
+
+TEST(ModelReader, NumbersMustBeFinite) {
+  // TOML allows inf and nan; a rotor model does not (before, `length = inf` ran and found no mode)
+  const std::string head = "[model]\nunits = \"si\"\n[[material]]\ndensity = 7800\nelastic_modulus = 2e11\n"
+                           "shear_modulus = 8e10\n[[segment]]\nouter_diameter = 0.05\n";
+  auto message = [&](const std::string& tail) {
+    try {
+      readModelText(head + tail, "f.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message("length = inf\n"), "f.toml:9: key 'segment[1].length' must be finite");
+  EXPECT_EQ(message("length = 1\n[[disk]]\nstation = 1\ncg_offset = nan\n"), "f.toml:12: key 'disk[1].cg_offset' must be finite");
+  // the messages keep writing numbers with 17 significant digits
+  EXPECT_EQ(message("length = -0.1\n"), "f.toml:9: key 'segment[1].length' = -0.10000000000000001 must be positive");
+}

@@ -1,20 +1,19 @@
 #include "whirl/io/IsolatedMassReader.hpp"
 
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <set>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
-#include <toml++/toml.h>
 
+#include "TomlTable.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace whirl::isolator {
 
 namespace {
+
+using Table = io::TomlTable;
 
 /// Shortest decimal text that reads back as exactly v.
 std::string formatNumber(double v) {
@@ -26,119 +25,6 @@ std::string formatNumber(double v) {
   }
   return "";
 }
-
-std::string joinList(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
-/// Reads one TOML table of the model file, remembering the keys read so that unknown keys
-/// are reported (with the valid ones) instead of being ignored.
-class Table {
- public:
-  Table(const toml::table& t, std::string file, std::string path)
-      : t_(t), file_(std::move(file)), path_(std::move(path)) {}
-
-  std::string where(const toml::node* n = nullptr) const {
-    const auto& src = n ? n->source() : t_.source();
-    return file_ + ":" + std::to_string(src.begin.line);
-  }
-  std::string keyName(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  [[noreturn]] void fail(const std::string& key, const std::string& msg) const {
-    throw InputError(where(t_.get(key)) + ": key '" + keyName(key) + "' " + msg);
-  }
-  bool has(const std::string& key) const { return t_.contains(key); }
-  const toml::node* node(const std::string& key) {
-    used_.insert(key);
-    const toml::node* n = t_.get(key);
-    if (!n) throw InputError(where() + ": missing key '" + keyName(key) + "'");
-    return n;
-  }
-
-  double number(const std::string& key) {
-    const toml::node* n = node(key);
-    auto v = n->value<double>();
-    if (!v || !(n->is_integer() || n->is_floating_point())) fail(key, "must be a number");
-    if (!std::isfinite(*v)) fail(key, "must be finite");
-    return *v;
-  }
-  double number(const std::string& key, double fallback) { return has(key) ? number(key) : (used_.insert(key), fallback); }
-  double positive(const std::string& key) {
-    const double v = number(key);
-    if (!(v > 0.0)) fail(key, "= " + formatNumber(v) + " must be positive");
-    return v;
-  }
-  std::string text(const std::string& key) {
-    const toml::node* n = node(key);
-    if (auto v = n->value<std::string>()) return *v;
-    fail(key, "must be a string");
-  }
-  std::string text(const std::string& key, const std::string& fallback) {
-    return has(key) ? text(key) : (used_.insert(key), fallback);
-  }
-  /// A list of numbers (a single number counts as a list of one).
-  std::vector<double> numbers(const std::string& key) {
-    const toml::node* n = node(key);
-    std::vector<double> out;
-    if (n->is_integer() || n->is_floating_point()) return {number(key)};
-    const toml::array* a = n->as_array();
-    if (!a) fail(key, "must be a number or an array of numbers");
-    for (const auto& e : *a) {
-      auto v = e.value<double>();
-      if (!v || !(e.is_integer() || e.is_floating_point())) fail(key, "must be an array of numbers");
-      if (!std::isfinite(*v)) fail(key, "must contain finite numbers");
-      out.push_back(*v);
-    }
-    return out;
-  }
-  /// Three components [x, y, z]; a single number means the same value along all three.
-  Vector3d triple(const std::string& key, bool allow_scalar) {
-    const auto v = numbers(key);
-    if (v.size() == 1 && allow_scalar) return Vector3d::Constant(v[0]);
-    if (v.size() != 3)
-      fail(key, "must be an array of three numbers [x, y, z]" + std::string(allow_scalar ? " or one number" : "") +
-                    "; " + std::to_string(v.size()) + " given");
-    return Vector3d(v[0], v[1], v[2]);
-  }
-  Vector3d triple(const std::string& key, bool allow_scalar, const Vector3d& fallback) {
-    return has(key) ? triple(key, allow_scalar) : (used_.insert(key), fallback);
-  }
-  Vector3d nonNegativeTriple(const std::string& key, const Vector3d& fallback) {
-    const Vector3d v = triple(key, true, fallback);
-    for (int i = 0; i < 3; ++i)
-      if (v[i] < 0.0) fail(key, "component " + std::string(1, "xyz"[i]) + " = " + formatNumber(v[i]) + " must be >= 0");
-    return v;
-  }
-  Matrix3d matrix3(const std::string& key) {
-    const toml::node* n = node(key);
-    const toml::array* rows = n->as_array();
-    Matrix3d m;
-    if (!rows || rows->size() != 3) fail(key, "must be a 3x3 array of numbers [[..], [..], [..]]");
-    for (std::size_t i = 0; i < 3; ++i) {
-      const toml::array* r = (*rows)[i].as_array();
-      if (!r || r->size() != 3) fail(key, "must be a 3x3 array of numbers [[..], [..], [..]]");
-      for (std::size_t j = 0; j < 3; ++j) {
-        auto v = (*r)[j].value<double>();
-        if (!v || !std::isfinite(*v)) fail(key, "must be a 3x3 array of finite numbers");
-        m(Eigen::Index(i), Eigen::Index(j)) = *v;
-      }
-    }
-    return m;
-  }
-  void finish(const std::vector<std::string>& valid) const {
-    for (const auto& [k, v] : t_) {
-      const std::string key(k.str());
-      if (used_.count(key)) continue;
-      throw InputError(where(&v) + ": unknown key '" + keyName(key) + "'; valid: " + joinList(valid));
-    }
-  }
-
- private:
-  const toml::table& t_;
-  std::string file_, path_;
-  std::set<std::string> used_;
-};
 
 std::string valueText(const toml::node& n, const std::string& where_key) {
   if (auto s = n.value<std::string>(); s && n.is_string()) return *s;
@@ -196,23 +82,16 @@ ModalDampingSpec readDamping(Table& r) {
   return d;
 }
 
-IsolatedMassFile parse(const toml::table& root, const std::string& file) {
-  static const std::vector<std::string> kTop = {"model", "body", "isolator", "four_corner", "damping", "study"};
-  for (const auto& [k, v] : root) {
-    const std::string key(k.str());
-    bool ok = false;
-    for (const auto& s : kTop) ok = ok || s == key;
-    if (!ok)
-      throw InputError(file + ":" + std::to_string(v.source().begin.line) + ": unknown table '" + key +
-                       "'; valid: " + joinList(kTop));
-  }
-  IsolatedMassFile out;
-  IsolatedMassModel& m = out.model;
-  m.source = file;
+/// A table of the file read with this reader's number text.
+Table table(const toml::table& t, const std::string& file, const std::string& path) {
+  return Table(t, file, path, formatNumber);
+}
 
+/// [model]: name, kind, unit system and gravity.
+void readHead(const toml::table& root, const std::string& file, IsolatedMassModel& m) {
   const toml::table* head = root["model"].as_table();
   if (!head) throw InputError(file + ": missing table [model] (with kind = \"isolated_mass\" and units)");
-  Table model(*head, file, "model");
+  Table model = table(*head, file, "model");
   m.name = model.text("name", "isolated mass");
   const std::string kind = model.text("kind", "rotor");
   if (kind != "isolated_mass") model.fail("kind", "= '" + kind + "' is not an isolated-mass model; valid: isolated_mass");
@@ -227,15 +106,11 @@ IsolatedMassFile parse(const toml::table& root, const std::string& file) {
   double g = kStandardGravitySI;
   if (model.has("gravity")) g = base.toSI(Quantity::Acceleration, model.positive("gravity"));
   m.units = Units(system, g);
-  const Units& u = m.units;
   model.finish({"name", "kind", "units", "gravity"});
+}
 
-  const toml::table* body = root["body"].as_table();
-  if (!body) throw InputError(file + ": missing table [body] (mass, inertia, cg)");
-  Table b(*body, file, "body");
-  const double mass = b.number("mass");
-  if (!(mass > 0.0)) b.fail("mass", "= " + formatNumber(mass) + " must be positive");
-  m.mass = u.toSI(Quantity::Mass, mass);
+/// [body] inertia: a full tensor or the principal moments about the CG axes.
+void readInertia(Table& b, const Units& u, IsolatedMassModel& m) {
   if (b.has("inertia") && b.has("inertia_tensor")) b.fail("inertia_tensor", "conflicts with 'inertia': give one");
   if (b.has("inertia_tensor")) {
     const Matrix3d J = b.matrix3("inertia_tensor");
@@ -250,74 +125,109 @@ IsolatedMassFile parse(const toml::table& root, const std::string& file) {
   } else {
     throw InputError(b.where() + ": missing key 'body.inertia' ([Jxx, Jyy, Jzz] about the CG) or 'body.inertia_tensor'");
   }
-  {
-    Eigen::SelfAdjointEigenSolver<Matrix3d> es(m.inertia);
-    const Vector3d p = es.eigenvalues();
-    if (!(p.minCoeff() > 0.0))
-      b.fail(b.has("inertia_tensor") ? "inertia_tensor" : "inertia", "is not positive definite (a principal moment is <= 0)");
-    if (p[0] + p[1] < p[2] * (1.0 - 1e-9))
-      m.warnings.push_back(b.where() + ": the principal moments of inertia violate J1 + J2 >= J3, which every rigid body satisfies; check the inertia values");
-  }
+  Eigen::SelfAdjointEigenSolver<Matrix3d> es(m.inertia);
+  const Vector3d p = es.eigenvalues();
+  if (!(p.minCoeff() > 0.0))
+    b.fail(b.has("inertia_tensor") ? "inertia_tensor" : "inertia", "is not positive definite (a principal moment is <= 0)");
+  if (p[0] + p[1] < p[2] * (1.0 - 1e-9))
+    m.warnings.push_back(b.where() + ": the principal moments of inertia violate J1 + J2 >= J3, which every rigid body satisfies; check the inertia values");
+}
+
+/// [body]: mass, inertia and CG.
+void readBody(const toml::table& body, const std::string& file, IsolatedMassModel& m) {
+  const Units& u = m.units;
+  Table b = table(body, file, "body");
+  const double mass = b.number("mass");
+  if (!(mass > 0.0)) b.fail("mass", "= " + formatNumber(mass) + " must be positive");
+  m.mass = u.toSI(Quantity::Mass, mass);
+  readInertia(b, u, m);
   m.cg = u.toSI(Quantity::Length, 1.0) * b.triple("cg", false, Vector3d::Zero());
   b.finish({"mass", "inertia", "inertia_tensor", "cg"});
+}
+
+/// Multipliers from the model's units to SI of the isolator properties.
+struct IsolatorUnits {
+  explicit IsolatorUnits(const Units& u)
+      : L(u.toSI(Quantity::Length, 1.0)), K(u.toSI(Quantity::Stiffness, 1.0)),
+        Kr(u.toSI(Quantity::AngularStiffness, 1.0)), C(u.toSI(Quantity::Damping, 1.0)),
+        Cr(u.toSI(Quantity::AngularDamping, 1.0)) {}
+  double L, K, Kr, C, Cr;
+};
+
+void readIsolators(const toml::array& isos, const std::string& file, IsolatedMassModel& m) {
+  const IsolatorUnits k(m.units);
+  std::size_t index = 0;
+  for (const auto& node : isos) {
+    ++index;
+    Table r = table(*node.as_table(), file, "isolator[" + std::to_string(index) + "]");
+    Isolator iso;
+    iso.origin = r.where();
+    iso.name = r.text("name", std::to_string(index));
+    iso.position = k.L * r.triple("position", false);
+    iso.stiffness = k.K * r.nonNegativeTriple("stiffness", Vector3d::Zero());
+    if (!r.has("stiffness")) r.fail("stiffness", "is missing: give [kx, ky, kz] or one value for all three");
+    iso.rotational_stiffness = k.Kr * r.nonNegativeTriple("rotational_stiffness", Vector3d::Zero());
+    iso.damping = k.C * r.nonNegativeTriple("damping", Vector3d::Zero());
+    iso.rotational_damping = k.Cr * r.nonNegativeTriple("rotational_damping", Vector3d::Zero());
+    r.finish({"name", "position", "stiffness", "rotational_stiffness", "damping", "rotational_damping"});
+    m.isolators.push_back(iso);
+  }
+}
+
+/// [four_corner]: four identical isolators in the layout of fourCornerIsolators().
+void readFourCorner(const toml::node& corner, const toml::table& body, const std::string& file,
+                    IsolatedMassModel& m) {
+  const toml::table* t = corner.as_table();
+  if (!t) throw InputError(file + ": 'four_corner' must be a table");
+  const IsolatorUnits k(m.units);
+  Table r = table(*t, file, "four_corner");
+  FourCornerLayout L;
+  L.a1 = k.L * r.number("a1");
+  L.a2 = k.L * r.number("a2");
+  L.b = k.L * r.number("b");
+  L.c1 = k.L * r.number("c1");
+  L.c2 = k.L * r.number("c2");
+  if (!r.has("stiffness")) r.fail("stiffness", "is missing: give [kx, ky, kz] per isolator or one value for all three");
+  L.stiffness = k.K * r.nonNegativeTriple("stiffness", Vector3d::Zero());
+  L.rotational_stiffness = k.Kr * r.nonNegativeTriple("rotational_stiffness", Vector3d::Zero());
+  L.damping = k.C * r.nonNegativeTriple("damping", Vector3d::Zero());
+  L.rotational_damping = k.Cr * r.nonNegativeTriple("rotational_damping", Vector3d::Zero());
+  r.finish({"a1", "a2", "b", "c1", "c2", "stiffness", "rotational_stiffness", "damping", "rotational_damping"});
+  m.isolators = fourCornerIsolators(L);
+  for (auto& iso : m.isolators) iso.origin = r.where();
+  m.cg = Vector3d::Zero();
+  if (body.contains("cg"))
+    throw InputError(file + ":" + std::to_string(body.source().begin.line) +
+                     ": key 'body.cg' cannot be combined with [four_corner] (the layout is relative to the CG)");
+}
+
+IsolatedMassFile parse(const toml::table& root, const std::string& file) {
+  io::checkTopLevel(root, file, {"model", "body", "isolator", "four_corner", "damping", "study"});
+  IsolatedMassFile out;
+  IsolatedMassModel& m = out.model;
+  m.source = file;
+  readHead(root, file, m);
+
+  const toml::table* body = root["body"].as_table();
+  if (!body) throw InputError(file + ": missing table [body] (mass, inertia, cg)");
+  readBody(*body, file, m);
 
   const toml::node* isos = root.get("isolator");
   const toml::node* corner = root.get("four_corner");
   if (isos && corner)
     throw InputError(file + ":" + std::to_string(corner->source().begin.line) +
                      ": [four_corner] conflicts with [[isolator]]: give the isolators one way");
-  const double kL = u.toSI(Quantity::Length, 1.0), kK = u.toSI(Quantity::Stiffness, 1.0),
-               kKr = u.toSI(Quantity::AngularStiffness, 1.0), kC = u.toSI(Quantity::Damping, 1.0),
-               kCr = u.toSI(Quantity::AngularDamping, 1.0);
-  if (isos) {
-    const toml::array* a = isos->as_array();
-    if (!a || !a->is_array_of_tables())
-      throw InputError(file + ":" + std::to_string(isos->source().begin.line) + ": 'isolator' must be an array of tables ([[isolator]])");
-    std::size_t index = 0;
-    for (const auto& node : *a) {
-      ++index;
-      Table r(*node.as_table(), file, "isolator[" + std::to_string(index) + "]");
-      Isolator iso;
-      iso.origin = r.where();
-      iso.name = r.text("name", std::to_string(index));
-      iso.position = kL * r.triple("position", false);
-      iso.stiffness = kK * r.nonNegativeTriple("stiffness", Vector3d::Zero());
-      if (!r.has("stiffness")) r.fail("stiffness", "is missing: give [kx, ky, kz] or one value for all three");
-      iso.rotational_stiffness = kKr * r.nonNegativeTriple("rotational_stiffness", Vector3d::Zero());
-      iso.damping = kC * r.nonNegativeTriple("damping", Vector3d::Zero());
-      iso.rotational_damping = kCr * r.nonNegativeTriple("rotational_damping", Vector3d::Zero());
-      r.finish({"name", "position", "stiffness", "rotational_stiffness", "damping", "rotational_damping"});
-      m.isolators.push_back(iso);
-    }
-  } else if (corner) {
-    const toml::table* t = corner->as_table();
-    if (!t) throw InputError(file + ": 'four_corner' must be a table");
-    Table r(*t, file, "four_corner");
-    FourCornerLayout L;
-    L.a1 = kL * r.number("a1");
-    L.a2 = kL * r.number("a2");
-    L.b = kL * r.number("b");
-    L.c1 = kL * r.number("c1");
-    L.c2 = kL * r.number("c2");
-    if (!r.has("stiffness")) r.fail("stiffness", "is missing: give [kx, ky, kz] per isolator or one value for all three");
-    L.stiffness = kK * r.nonNegativeTriple("stiffness", Vector3d::Zero());
-    L.rotational_stiffness = kKr * r.nonNegativeTriple("rotational_stiffness", Vector3d::Zero());
-    L.damping = kC * r.nonNegativeTriple("damping", Vector3d::Zero());
-    L.rotational_damping = kCr * r.nonNegativeTriple("rotational_damping", Vector3d::Zero());
-    r.finish({"a1", "a2", "b", "c1", "c2", "stiffness", "rotational_stiffness", "damping", "rotational_damping"});
-    m.isolators = fourCornerIsolators(L);
-    for (auto& iso : m.isolators) iso.origin = r.where();
-    m.cg = Vector3d::Zero();
-    if (body->contains("cg"))
-      throw InputError(b.where() + ": key 'body.cg' cannot be combined with [four_corner] (the layout is relative to the CG)");
-  } else {
+  if (isos)
+    readIsolators(*io::arrayOfTables(root, "isolator", file), file, m);
+  else if (corner)
+    readFourCorner(*corner, *body, file, m);
+  else
     throw InputError(file + ": the model has no isolators: give [[isolator]] tables or a [four_corner] table");
-  }
 
   if (const toml::node* d = root.get("damping")) {
     const toml::table* t = d->as_table();
     if (!t) throw InputError(file + ": 'damping' must be a table");
-    Table r(*t, file, "damping");
+    Table r = table(*t, file, "damping");
     m.modal_damping = readDamping(r);
   }
   if (const toml::node* s = root.get("study")) {
@@ -332,21 +242,9 @@ IsolatedMassFile parse(const toml::table& root, const std::string& file) {
 }  // namespace
 
 IsolatedMassFile readIsolatedMassText(const std::string& text, const std::string& name) {
-  toml::table root;
-  try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    throw InputError(name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
-  return parse(root, name);
+  return parse(io::parseToml(text, name), name);
 }
 
-IsolatedMassFile readIsolatedMassFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open model file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return readIsolatedMassText(ss.str(), path);
-}
+IsolatedMassFile readIsolatedMassFile(const std::string& path) { return parse(io::readTomlFile(path), path); }
 
 }  // namespace whirl::isolator
