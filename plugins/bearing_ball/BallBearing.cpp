@@ -291,7 +291,7 @@ BearingCoefficients BallBearing::coefficients(double spin, double) const {
 }
 
 TabulatedBallBearing::TabulatedBallBearing(const std::string& file, tables::Outside outside)
-    : table_(std::make_unique<tables::CoefficientTable>(tables::CsvTable::read(file), outside,
+    : table_(std::make_unique<tables::CoefficientTable>(CsvTable::read(file), outside,
                                                         std::vector<std::string>{"k", "b", "k_theta", "b_theta"})) {}
 
 void register_into(Registry& registry) {

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "CsvTable.hpp"
 #include "FluidFilmTable.hpp"
 #include "ReynoldsSolver.hpp"
 #include "ShortBearing.hpp"
 #include "whirl/bearing/StaticLoadParameter.hpp"
+#include "whirl/core/CsvReader.hpp"
 
 namespace whirl::plugins::fluid {
 
@@ -115,11 +115,11 @@ void register_into(Registry& registry) {
             throw InputError("bearing 'fluid_film_table' needs exactly one of 'table' (a CSV file) or 'builtin'");
           std::shared_ptr<FluidFilmTable> t;
           if (file) {
-            t = std::make_shared<FluidFilmTable>(tables::CsvTable::read(p.text("table")));
+            t = std::make_shared<FluidFilmTable>(CsvTable::read(p.text("table")));
           } else {
             for (const auto& [name, text] : builtinTables())
               if (name == p.text("builtin"))
-                t = std::make_shared<FluidFilmTable>(tables::CsvTable::parse(text, "builtin:" + name));
+                t = std::make_shared<FluidFilmTable>(CsvTable::parse(text, "builtin:" + name));
           }
           const double ld = j.length / j.diameter;
           if (p.boolean("check_ld") && std::isfinite(t->lengthOverDiameter()) &&

@@ -20,7 +20,7 @@ std::string fmt(double v) {
 }
 }  // namespace
 
-FluidFilmTable::FluidFilmTable(const tables::CsvTable& csv) : file_(csv.file()) {
+FluidFilmTable::FluidFilmTable(const CsvTable& csv) : file_(csv.file()) {
   const int sc = csv.find("S");
   if (sc < 0) throw InputError(file_ + ": a fluid-film table needs a column 'S' (Sommerfeld number)");
   std::vector<double> S = csv.si(sc, Quantity::Dimensionless);
@@ -56,9 +56,9 @@ FluidFilmTable::FluidFilmTable(const tables::CsvTable& csv) : file_(csv.file()) 
       continue;
     }
     if (name == "attitude") {
-      const double f = csv.columns()[c].unit == "deg" ? 3.14159265358979323846 / 180.0
-                                                       : tables::unitFactor(Quantity::Dimensionless,
-                                                                            csv.columns()[c].unit, csv.whereColumn(int(c)));
+      const double f = csv.columns()[c].unit == "deg"
+                           ? 3.14159265358979323846 / 180.0
+                           : CsvTable::unitFactor(Quantity::Dimensionless, csv.columns()[c].unit, csv.whereColumn(int(c)));
       std::vector<double> a = sorted(csv.values(int(c)));
       for (double& v : a) v *= f;
       attitude_.emplace_back(x, a);

@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "CsvTable.hpp"
 #include "FilmCoefficients.hpp"
+#include "whirl/core/CsvReader.hpp"
 #include "whirl/linalg/NaturalSpline.hpp"
 
 namespace whirl::plugins::fluid {
 
 class FluidFilmTable {
  public:
-  explicit FluidFilmTable(const tables::CsvTable& csv);
+  explicit FluidFilmTable(const CsvTable& csv);
 
   /// Coefficients at Sommerfeld number S (attitude and eps interpolated if tabulated).
   FilmCharacteristics at(double S) const;

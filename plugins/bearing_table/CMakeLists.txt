@@ -1,7 +1,8 @@
-# Bearing `table` and the table support shared by the bearing plugins (CSV reader with units,
-# spline-interpolated coefficient tables). The support library is static, position
-# independent and linked privately into each bearing plugin that uses it.
-add_library(whirl_bearing_tables STATIC CsvTable.cpp CoefficientTable.cpp)
+# Bearing `table` and the table support shared by the bearing plugins (spline-interpolated
+# coefficient tables; the CSV reader is the SDK's, whirl/core/CsvReader.hpp). The support
+# library is static, position independent and linked privately into each bearing plugin
+# that uses it.
+add_library(whirl_bearing_tables STATIC CoefficientTable.cpp)
 target_link_libraries(whirl_bearing_tables PUBLIC whirl::sdk PRIVATE whirl_warnings)
 target_include_directories(whirl_bearing_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "CsvTable.hpp"
 #include "whirl/bearing/BearingImpedance.hpp"
+#include "whirl/core/CsvReader.hpp"
 #include "whirl/linalg/NaturalSpline.hpp"
 
 namespace whirl::plugins::tables {

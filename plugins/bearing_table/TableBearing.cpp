@@ -3,7 +3,7 @@
 namespace whirl::plugins::table {
 
 TableBearing::TableBearing(const std::string& file, tables::Outside outside)
-    : table_(std::make_unique<tables::CoefficientTable>(tables::CsvTable::read(file), outside)) {}
+    : table_(std::make_unique<tables::CoefficientTable>(CsvTable::read(file), outside)) {}
 
 void register_into(Registry& registry) {
   ParamSchema s;

@@ -12,12 +12,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "CsvTable.hpp"
 #include "FluidFilmBearing.hpp"
 #include "FluidFilmTable.hpp"
 #include "ReynoldsSolver.hpp"
 #include "ShortBearing.hpp"
 #include "TestSupport.hpp"
+#include "whirl/core/CsvReader.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/search/RootTools.hpp"
 
@@ -377,8 +377,8 @@ TEST(FluidFilmTable, ShippedTablesAreTheSolversOutput) {
   const fs::path out = fs::temp_directory_path() / "whirl_regen_LD0.50.csv";
   const std::string cmd = std::string(WHIRL_BEARING_TABLE_TOOL) + " --ld 0.50 --eps 0.1,0.5,0.9 -o " + out.string();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const auto regen = plugins::tables::CsvTable::read(out.string());
-  const auto shipped = plugins::tables::CsvTable::read(std::string(WHIRL_FLUID_TABLE_DIR) + "/plain360_LD0.50.csv");
+  const auto regen = CsvTable::read(out.string());
+  const auto shipped = CsvTable::read(std::string(WHIRL_FLUID_TABLE_DIR) + "/plain360_LD0.50.csv");
   const auto& eps = shipped.values(shipped.find("eps"));
   for (std::size_t r = 0; r < regen.rowCount(); ++r) {
     const double e = regen.values(0)[r];
@@ -394,7 +394,7 @@ TEST(FluidFilmTable, ShippedTablesAreTheSolversOutput) {
 }
 
 TEST(FluidFilmTable, ExactAtNodesSmoothBetween) {
-  const auto csv = plugins::tables::CsvTable::read(std::string(WHIRL_FLUID_TABLE_DIR) + "/plain360_LD0.50.csv");
+  const auto csv = CsvTable::read(std::string(WHIRL_FLUID_TABLE_DIR) + "/plain360_LD0.50.csv");
   const FluidFilmTable table(csv);
   const auto& S = csv.values(csv.find("S"));
   for (std::size_t r = 0; r < S.size(); ++r) {
@@ -428,7 +428,7 @@ TEST(FluidFilmBearings, DimensionalCoefficientsAndBadInput) {
   const JournalData j{2.468 * 0.0254, 0.74 * 0.0254, 0.00181 * 0.0254, 4.857e-7 * 4.4482216152605 / (0.0254 * 0.0254),
                       206.66 * 4.4482216152605};
   const double spin = rpmToRadPerSec(6000.0);
-  const auto csv = plugins::tables::CsvTable::parse(
+  const auto csv = CsvTable::parse(
       [] { for (const auto& t : builtinTables()) if (t.first == "plain360_LD0.30") return std::string(t.second); return std::string(); }(),
       "b");
   const FluidFilmTable table(csv);
@@ -464,7 +464,7 @@ TEST(FluidFilmBearings, DimensionalCoefficientsAndBadInput) {
             }).find("is for L/D = 0.5, the bearing has L/D = 0.2998"),
             std::string::npos);
   EXPECT_NE(message([] {
-              plugins::tables::CsvTable bad = plugins::tables::CsvTable::parse(
+              CsvTable bad = CsvTable::parse(
                   "S, kxx, kxy, kyx, kyy, bxx, bxy, byx, byy\n1,1,1,1,1,1,1,1,1\n0.5,1,1,1,1,1,1,1,1\n0.7,1,1,1,1,1,1,1,1\n", "s.csv");
               FluidFilmTable t(bad);
             }).find("s.csv:4: Sommerfeld numbers must be strictly monotone"),

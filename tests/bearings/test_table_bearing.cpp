@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "CoefficientTable.hpp"
-#include "CsvTable.hpp"
 #include "TableBearing.hpp"
 #include "TestSupport.hpp"
+#include "whirl/core/CsvReader.hpp"
 #include "whirl/core/Error.hpp"
 
 namespace fs = std::filesystem;
@@ -68,7 +68,7 @@ TEST(TableBearing, SplineConvergesToSmoothData) {
       const double rpm = 20000.0 * i / (n - 1);
       t += std::to_string(rpm) + ", " + std::to_string(truth(rpm)) + ", " + std::to_string(2 * truth(rpm)) + "\n";
     }
-    tables::CoefficientTable table(tables::CsvTable::parse(t, "smooth"), tables::Outside::Error);
+    tables::CoefficientTable table(CsvTable::parse(t, "smooth"), tables::Outside::Error);
     double err = 0.0;
     for (int k = 0; k <= 400; ++k) {
       const double rpm = 20000.0 * k / 400;
@@ -95,7 +95,7 @@ TEST(TableBearing, SpeedFrequencyGridIsTensorSpline) {
            std::to_string(-f(rpm, hz) / 1000) + "\n";
     }
   }
-  tables::CoefficientTable table(tables::CsvTable::parse(t, "grid"), tables::Outside::Error);
+  tables::CoefficientTable table(CsvTable::parse(t, "grid"), tables::Outside::Error);
   ASSERT_TRUE(table.frequencyDependent());
   for (double rpm : {1000.0, 2222.0, 6999.0}) {
     for (double hz : {10.0, 77.0, 199.0}) {
@@ -120,7 +120,7 @@ TEST(TableBearing, OutsideRangePolicy) {
 TEST(TableBearing, BadTablesAreClearErrors) {
   auto make = [](const std::string& text) {
     return message([&] {
-      tables::CoefficientTable t(tables::CsvTable::parse(text, "bad.csv"), tables::Outside::Error);
+      tables::CoefficientTable t(CsvTable::parse(text, "bad.csv"), tables::Outside::Error);
     });
   };
   EXPECT_NE(make("speed [rpm], k [N/m]\n2000, 1\n1000, 2\n").find("bad.csv:3: speeds must be sorted"),

@@ -253,6 +253,8 @@ TEST(IsolatorModel, TimeHistoryWithNonIncreasingTimeIsAnError) {
   expectError<InputError>([] { parseTimeHistory("0, 0\n0.001, abc\n", "bad.csv", 1.0); },
                           {"bad.csv:2", "expected two numbers"});
   expectError<InputError>([] { parseTimeHistory("# only\n0, 1\n", "one.csv", 1.0); }, {"one.csv", "at least two rows"});
+  expectError<InputError>([] { parseTimeHistory("0, 0\n0.001, inf\n", "inf.csv", 1.0); },
+                          {"inf.csv:2", "column 'acceleration' value 'inf' is not a finite number"});
   expectError<InputError>([] { BaseInput::piecewiseLinear({0.0, 0.2, 0.1}, {0, 1, 2}, "rec"); },
                           {"rec", "sample 3", "increase strictly"});
   // a header, comments and mixed separators are fine; the factor converts the unit

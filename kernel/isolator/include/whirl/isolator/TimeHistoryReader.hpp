@@ -2,7 +2,8 @@
 /// @file TimeHistoryReader.hpp
 /// Reads a two-column base-acceleration time history (time [s], acceleration) from a text
 /// file: comma, semicolon, tab or space separated; lines starting with '#' and blank lines
-/// are ignored; one non-numeric header line is allowed before the first sample.
+/// are ignored; one non-numeric header line is allowed before the first sample. The lines
+/// and numbers are read by the one CSV reader (whirl/core/CsvReader.hpp).
 #include <string>
 #include <vector>
 
@@ -17,8 +18,8 @@ struct TimeHistory {
 };
 
 /// @param acceleration_factor multiplier from the file's acceleration unit to m/s^2
-/// InputError naming file:line for unreadable lines, non-finite values, fewer than two
-/// samples, and times that do not increase strictly.
+/// InputError naming file:line for unreadable lines, non-finite values (with the column and
+/// the value), fewer than two samples, and times that do not increase strictly.
 WHIRL_API TimeHistory readTimeHistory(const std::string& path, double acceleration_factor);
 /// The same from text (for tests); `name` is the file name used in messages.
 WHIRL_API TimeHistory parseTimeHistory(const std::string& text, const std::string& name,
