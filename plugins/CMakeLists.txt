@@ -1,4 +1,6 @@
-# One folder = one shared-object plugin. Plugins depend only on the kernel's public headers.
+# One folder = one shared-object plugin. Plugins depend only on the kernel's public headers
+# and on support/, the static helpers several plugins share (no plugin folder owns them).
+add_subdirectory(support)
 add_subdirectory(element_euler_distributed)
 add_subdirectory(element_myklestad_lumped)
 add_subdirectory(bearing_linear)

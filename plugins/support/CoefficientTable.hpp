@@ -14,6 +14,9 @@
 /// strictly increasing frequencies (>= 2) at every speed. Interpolation: a natural spline in
 /// frequency at every tabulated speed, then a natural spline in speed through those values
 /// (tensor-product natural spline).
+///
+/// Shared by the bearing plugins table, ball_bearing and the fluid-film tables through the
+/// static library whirl_bearing_tables (plugins/support/CMakeLists.txt).
 #include <array>
 #include <atomic>
 #include <string>
