@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 #include "whirl/search/RootTools.hpp"
 
 namespace whirl::plugins::ball {
@@ -21,12 +22,7 @@ using Mat2 = Eigen::Matrix2d;
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return significant(v, 6); }
 
 /// Contact force Q(|d| - r0) d/|d| with Q = K delta^1.5, and its Jacobian.
 Vec2 contact(const Vec2& d, double K, double r0, Mat2* J) {

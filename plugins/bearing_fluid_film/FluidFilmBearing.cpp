@@ -7,18 +7,14 @@
 #include "ReynoldsSolver.hpp"
 #include "ShortBearing.hpp"
 #include "whirl/bearing/StaticLoadParameter.hpp"
+#include "whirl/core/NumberText.hpp"
 #include "whirl/core/CsvReader.hpp"
 
 namespace whirl::plugins::fluid {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return significant(v, 6); }
 
 void declareJournal(ParamSchema& s) {
   s.real("diameter", std::nullopt, Quantity::Length, "journal (bore) diameter D", 0.0);

@@ -8,16 +8,12 @@
 
 #include "CoefficientTable.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace whirl::plugins::fluid {
 
 namespace {
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return significant(v, 6); }
 }  // namespace
 
 FluidFilmTable::FluidFilmTable(const CsvTable& csv) : file_(csv.file()) {

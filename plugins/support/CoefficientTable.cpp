@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace whirl::plugins::tables {
 
@@ -22,12 +23,7 @@ const std::array<Block, 4> kBlocks = {Block{"k", "k", Quantity::Stiffness},
                                       Block{"k_theta_", "k_theta", Quantity::AngularStiffness},
                                       Block{"b_theta_", "b_theta", Quantity::AngularDamping}};
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(8);
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return significant(v, 8); }
 
 }  // namespace
 

@@ -2,12 +2,12 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
 #include "TomlTable.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace whirl::isolator {
 
@@ -15,22 +15,11 @@ namespace {
 
 using Table = io::TomlTable;
 
-/// Shortest decimal text that reads back as exactly v.
-std::string formatNumber(double v) {
-  for (int p = 15; p <= 17; ++p) {
-    std::ostringstream os;
-    os.precision(p);
-    os << v;
-    if (p == 17 || std::strtod(os.str().c_str(), nullptr) == v) return os.str();
-  }
-  return "";
-}
-
 std::string valueText(const toml::node& n, const std::string& where_key) {
   if (auto s = n.value<std::string>(); s && n.is_string()) return *s;
   if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
   if (n.is_integer()) return std::to_string(*n.value<int64_t>());
-  if (n.is_floating_point()) return formatNumber(*n.value<double>());
+  if (n.is_floating_point()) return roundTrip(*n.value<double>());
   if (const toml::array* a = n.as_array()) {
     std::string out;
     for (const auto& e : *a) out += (out.empty() ? "" : ", ") + valueText(e, where_key);
@@ -63,11 +52,11 @@ ModalDampingSpec readDamping(Table& r) {
   for (const char* k : {"ratio", "ratios", "q", "qs"}) given += r.has(k) ? 1 : 0;
   if (given > 1) r.fail(r.has("ratio") ? "ratio" : "ratios", "conflicts with another damping key: give one of ratio, ratios, q, qs");
   auto checkRatio = [&](const std::string& key, double z) {
-    if (!(z >= 0.0 && z < 1.0)) r.fail(key, "= " + formatNumber(z) + " is invalid; valid: 0 <= ratio < 1");
+    if (!(z >= 0.0 && z < 1.0)) r.fail(key, "= " + roundTrip(z) + " is invalid; valid: 0 <= ratio < 1");
     return z;
   };
   auto checkQ = [&](const std::string& key, double q) {
-    if (!(q > 0.5)) r.fail(key, "= " + formatNumber(q) + " is invalid; valid: Q > 0.5 (ratio = 1/(2Q) < 1)");
+    if (!(q > 0.5)) r.fail(key, "= " + roundTrip(q) + " is invalid; valid: Q > 0.5 (ratio = 1/(2Q) < 1)");
     return 0.5 / q;
   };
   if (r.has("ratio")) d.ratios = {checkRatio("ratio", r.number("ratio"))};
@@ -84,7 +73,7 @@ ModalDampingSpec readDamping(Table& r) {
 
 /// A table of the file read with this reader's number text.
 Table table(const toml::table& t, const std::string& file, const std::string& path) {
-  return Table(t, file, path, formatNumber);
+  return Table(t, file, path, roundTrip);
 }
 
 /// [model]: name, kind, unit system and gravity.
@@ -120,7 +109,7 @@ void readInertia(Table& b, const Units& u, IsolatedMassModel& m) {
   } else if (b.has("inertia")) {
     const Vector3d J = b.triple("inertia", false);
     for (int i = 0; i < 3; ++i)
-      if (!(J[i] > 0.0)) b.fail("inertia", "component " + std::string(1, "xyz"[i]) + " = " + formatNumber(J[i]) + " must be positive");
+      if (!(J[i] > 0.0)) b.fail("inertia", "component " + std::string(1, "xyz"[i]) + " = " + roundTrip(J[i]) + " must be positive");
     m.inertia = (u.toSI(Quantity::Inertia, 1.0) * J).asDiagonal();
   } else {
     throw InputError(b.where() + ": missing key 'body.inertia' ([Jxx, Jyy, Jzz] about the CG) or 'body.inertia_tensor'");
@@ -138,7 +127,7 @@ void readBody(const toml::table& body, const std::string& file, IsolatedMassMode
   const Units& u = m.units;
   Table b = table(body, file, "body");
   const double mass = b.number("mass");
-  if (!(mass > 0.0)) b.fail("mass", "= " + formatNumber(mass) + " must be positive");
+  if (!(mass > 0.0)) b.fail("mass", "= " + roundTrip(mass) + " must be positive");
   m.mass = u.toSI(Quantity::Mass, mass);
   readInertia(b, u, m);
   m.cg = u.toSI(Quantity::Length, 1.0) * b.triple("cg", false, Vector3d::Zero());

@@ -1,10 +1,10 @@
 #include "whirl/isolator/TimeHistoryReader.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "whirl/core/CsvReader.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace whirl::isolator {
 
@@ -37,13 +37,9 @@ TimeHistory parseTable(CsvReader& in, double factor, const std::string& first, c
       if (!std::isfinite(c == 0 ? *t : *a))
         throw InputError(in.where(r) + ": column '" + (c == 0 ? first : second) + "' value '" + f[c] +
                          "' is not a finite number");
-    if (!h.time.empty() && !(*t > h.time.back())) {
-      std::ostringstream os;
-      os.precision(12);
-      os << in.where(r) << ": " << var << " must increase strictly: " << *t << " follows " << h.time.back()
-         << " (column " << first << ")";
-      throw InputError(os.str());
-    }
+    if (!h.time.empty() && !(*t > h.time.back()))
+      throw InputError(in.where(r) + ": " + var + " must increase strictly: " + significant(*t, 12) + " follows " +
+                       significant(h.time.back(), 12) + " (column " + first + ")");
     h.time.push_back(*t);
     h.accel.push_back(*a * factor);
   }

@@ -57,4 +57,16 @@ std::string fixed(double v, int decimals) {
   return s;
 }
 
+std::string roundTrip(double v) {
+  std::string s;
+  for (int p = 15; p < 17; ++p) {
+    s.clear();
+    appendSignificant(s, v, p);
+    double back = 0.0;
+    std::from_chars(s.data(), s.data() + s.size(), back);
+    if (back == v) return s;
+  }
+  return exact(v);
+}
+
 }  // namespace whirl

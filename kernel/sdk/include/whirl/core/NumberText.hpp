@@ -8,6 +8,9 @@
 ///   significant(v, p) p significant digits, C's "%.*g" (the text report; what an
 ///                     ostream with setprecision(p) prints)
 ///   fixed(v, d)       d decimals, C's "%.*f" (timings)
+///   roundTrip(v)      the fewest of 15, 16 or 17 significant digits ("%.*g") that read back as
+///                     exactly v: plain decimals where shortest() would switch to an exponent
+///                     ("100000", not "1e+05"), as model values are echoed in messages
 /// Non-finite values give "nan", "inf", "-inf".
 #include <string>
 
@@ -19,6 +22,7 @@ WHIRL_API std::string shortest(double v);
 WHIRL_API std::string exact(double v);
 WHIRL_API std::string significant(double v, int digits = 6);
 WHIRL_API std::string fixed(double v, int decimals);
+WHIRL_API std::string roundTrip(double v);
 
 /// Appends the same texts to `out` (no temporary string: the writers' hot path).
 WHIRL_API void appendExact(std::string& out, double v);
