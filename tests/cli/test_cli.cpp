@@ -228,6 +228,46 @@ TEST(Cli, PluginsListsKindsKeysParametersUnitsAndFiles) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
+TEST(Cli, EveryCommandHasHelpThatExitsWithZero) {
+  // issue 15 item 13: `whirl compare --help` was an "unrecognised option" error
+  for (const std::string c : {"run", "compare", "convert", "report", "plugins", "analyses"}) {
+    for (const std::string& form : {c + " --help", c + " -h", "help " + c}) {
+      const Result r = runCli(form);
+      EXPECT_EQ(r.code, 0) << form << ": " << r.err;
+      EXPECT_EQ(r.out.rfind("usage: whirl " + c, 0), 0u) << form << ": " << r.out;
+      EXPECT_NE(r.out.find("--help"), std::string::npos) << form;  // the option list
+      EXPECT_TRUE(r.err.empty()) << form << ": " << r.err;
+    }
+  }
+  const Result all = runCli("help");
+  EXPECT_EQ(all.code, 0);
+  for (const char* c : {"whirl run", "whirl compare", "whirl convert", "whirl report", "whirl plugins", "whirl analyses"})
+    EXPECT_NE(all.out.find(c), std::string::npos) << c;
+  const Result bad = runCli("help frobnicate");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("unknown command 'frobnicate'; valid: run, compare"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, AnalysesListsEveryAnalysisWithItsKeysAndTables) {
+  const Result r = runCli("analyses");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* s : {"[critical_speeds] - ", "[unbalance_response] - ", "[damped_modes] - ", "[transmissibility] - ",
+                        "[half_sine] - ", "system: isolated_mass", "also reads: [damped_search] [level2]",
+                        "[level2] (shared section)", "[damped_search] (shared section)"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  // one analysis: its keys with type, default, unit in both systems, range and meaning; its tables
+  const Result one = runCli("analyses critical_speeds");
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_EQ(one.out.rfind("[critical_speeds] - ", 0), 0u) << one.out;
+  EXPECT_EQ(one.out.find("[natural_frequencies]"), std::string::npos) << "only the one asked for";
+  for (const char* s : {"rpm_min", "order", "integer", "tables: critical_speeds (report)"})
+    EXPECT_NE(one.out.find(s), std::string::npos) << s << "\n" << one.out;
+  const Result bad = runCli("analyses critical_sped");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("unknown analysis 'critical_sped'; valid: arbitrary, asynchronous_response"), std::string::npos)
+      << bad.err;
+}
+
 TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(runCli("").code, 2);
   EXPECT_EQ(runCli("frobnicate").code, 2);

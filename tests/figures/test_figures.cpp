@@ -302,3 +302,55 @@ TEST(ReportCommand, RedrawsFromAResultsFolderAndRejectsAMissingOne) {
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.err.find("results.json: cannot read"), std::string::npos) << bad.err;
 }
+
+TEST(Figures, EveryAnalysisInstanceGetsItsOwnFigures) {
+  // issue 15 item 15: figures looked their tables up by exact name and drew nothing for
+  // unbalance_response@low; each instance now draws from its own tables
+  const fs::path d = runWithReport("jeffcott_damped", "instances",
+                                   "[analysis]\nrun = unbalance_response@low, unbalance_response@high\n"
+                                   "[unbalance_response]\npoints = 40\nstations = 3\namounts = 200\nunit = g*mm\n"
+                                   "phases_deg = 0\n[unbalance_response@low]\nrpm_min = 300\nrpm_max = 1500\n"
+                                   "[unbalance_response@high]\nrpm_min = 1500\nrpm_max = 6000\n");
+  for (const std::string label : {"@low", "@high"}) {
+    for (const std::string n : {"unbalance_response_bode_amplitude", "unbalance_response_bode_phase",
+                                "unbalance_response_polar", "unbalance_response_bearing_forces"})
+      expectImages(d, n + label, {});
+    const Csv c = readCsv(d / ("unbalance_response" + label + ".csv"));
+    const auto amp = readDat(d / "figures" / ("unbalance_response_bode_amplitude" + label + ".dat"));
+    ASSERT_GE(amp.size(), 1u);
+    const std::string first = c.text(0, "station");  // the first station's curve comes first
+    expectBlockIsCsv(amp[0], c, "speed [rpm]", "major [m]", [&](std::size_t r) { return c.text(r, "station") == first; });
+    ASSERT_FALSE(amp[0].x.empty());
+    EXPECT_DOUBLE_EQ(amp[0].x.front(), label == "@low" ? 300.0 : 1500.0) << "the instance's own speeds";
+    EXPECT_DOUBLE_EQ(amp[0].x.back(), label == "@low" ? 1500.0 : 6000.0);
+  }
+  EXPECT_FALSE(fs::exists(d / "figures" / "unbalance_response_bode_amplitude.svg")) << "no unlabelled copy";
+  const std::string html = slurp(d / "report.html");
+  EXPECT_NE(html.find("id='figure-unbalance_response_bode_amplitude@low'"), std::string::npos);
+  EXPECT_NE(html.find("id='figure-unbalance_response_bode_amplitude@high'"), std::string::npos);
+}
+
+TEST(Report, WeightsAndMassesUseTheModelsGravity) {
+  // issue 15 item 8: the HTML summary converted weights with standard gravity (a 40-lb disk of a
+  // model with gravity = 386.4 in/s^2 was shown as 39.9678 lb) while the text report used the model's
+  const fs::path m = scratch() / "gravity_model.toml";
+  std::ofstream(m) << "[model]\nname = \"gravity\"\nunits = \"us\"\ngravity = 386.4\n"
+                      "[[material]]\ndensity = 0.283\nelastic_modulus = 30e6\nshear_modulus = 11.5e6\n"
+                      "[[segment]]\nlength = 10.0\nouter_diameter = 2.0\ncount = 2\n"
+                      "[[disk]]\nname = \"wheel\"\nstation = 2\nweight = 40.0\n"
+                      "[[bearing]]\nstation = 1\nmodel = \"linear\"\nk = 1e5\n[[bearing]]\nstation = 3\nmodel = \"linear\"\nk = 1e5\n";
+  const fs::path d = scratch() / "gravity";
+  const Result r = shell(std::string(WHIRL_EXE) + " run " + m.string() + " -o " + d.string() +
+                         " --report --set natural_frequencies.f_max_hz=500");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = slurp(d / "report.html");
+  EXPECT_NE(html.find("<td>wheel</td><td>2</td><td>40</td>"), std::string::npos) << "the disk as given: 40 lb";
+  // the total weight: 0.283 lb/in^3 * 20 in * pi (1 in)^2 + 40 lb, the same in the text report and the HTML
+  const double total = 0.283 * 20.0 * M_PI + 40.0;
+  const auto shown = [](const std::string& text, const std::string& after) {
+    const auto p = text.find(after);
+    return p == std::string::npos ? -1.0 : std::strtod(text.c_str() + p + after.size(), nullptr);
+  };
+  EXPECT_NEAR(shown(html, "total mass "), total, 1e-4 * total) << "HTML";
+  EXPECT_NEAR(shown(r.out, "total mass "), total, 1e-4 * total) << "text report";
+}

@@ -97,6 +97,22 @@ TEST(IsolatorStudy, ReportUnitsAndDampingOverride) {
   EXPECT_GT(cell(s, 0, 2), 3.414);  // less damping, more response near the first mode
 }
 
+TEST(IsolatorStudy, AnalysesRunAsInstancesWithTheirOwnSettings) {
+  // issue 15 item 9: isolated-mass studies refused `run = sine@a, sine@b`
+  std::ostringstream report;
+  const RunOptions o = options("instances", {"analysis.run=modes, sine@near, sine@far", "sine@near.frequency_hz=7.3",
+                                             "sine@far.frequency_hz=200", "output.histories=false"});
+  const RunRecord r = runStudy(whirl::test::registry(), o, report);
+  const auto& near = table(r, "sine@near");
+  const auto& far = table(r, "sine@far");
+  EXPECT_NEAR(cell(near, 0, 0), 7.3, 1e-12);
+  EXPECT_NEAR(cell(far, 0, 0), 200.0, 1e-12);
+  EXPECT_NEAR(cell(near, 0, 2), 3.414, 0.0005) << "the instance at 7.3 Hz is Irvine's sine case";
+  EXPECT_LT(cell(far, 0, 2), 0.1) << "far above the modes the mass is isolated";
+  EXPECT_TRUE(fs::exists(fs::path(o.output_dir) / "sine@near.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(o.output_dir) / "sine@far.csv"));
+}
+
 TEST(IsolatorStudy, BadStudyInputIsAClearError) {
   std::ostringstream report;
   auto run = [&](std::vector<std::string> sets) {

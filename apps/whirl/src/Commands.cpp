@@ -146,14 +146,20 @@ Command commandNamed(const std::string& name) {
   throw UsageError("unknown command '" + name + "'; valid: run, compare, convert, report, plugins, analyses, help");
 }
 
-void printHelp(Command& c, std::ostream& out) {
-  out << "usage: " << c.usage << "\n\n" << c.summary << "\n\n" << c.options;
+/// The command's options plus --help.
+po::options_description withHelp(const Command& c) {
+  po::options_description all = c.options;
+  all.add_options()("help,h", "this help");
+  return all;
+}
+
+void printHelp(const Command& c, std::ostream& out) {
+  out << "usage: " << c.usage << "\n\n" << c.summary << "\n\n" << withHelp(c);
 }
 
 /// Parses `args` for `c`; nullopt when --help was asked (its usage then went to `out`).
 std::optional<po::variables_map> parse(Command& c, const std::vector<std::string>& args, std::ostream& out) {
-  po::options_description all = c.options;
-  all.add_options()("help,h", "this help");
+  const po::options_description all = withHelp(c);
   po::variables_map vm;
   try {
     po::store(po::command_line_parser(args).options(all).positional(c.positional).run(), vm);
