@@ -65,6 +65,19 @@ TEST(CsvReader, MetadataLinesAreKeptInFileOrder) {
   EXPECT_EQ(message([&] { bad.next(r); }), "bad.csv:3: metadata line needs '#! key = value'");
 }
 
+TEST(CsvReader, QuotedCellsKeepSeparatorsQuotesAndBlanks) {
+  CsvFormat f;
+  f.quotes = true;
+  const auto r = records("speed [rpm],whirl,note\n1.5,\"forward\",\"a, \"\"b\"\" \"\n 2 , \"\",x\n", f);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].cells, (std::vector<std::string>{"speed [rpm]", "whirl", "note"}));
+  EXPECT_EQ(r[1].cells, (std::vector<std::string>{"1.5", "forward", "a, \"b\" "}));
+  EXPECT_EQ(r[2].cells, (std::vector<std::string>{"2", "", "x"}));
+  // without quotes the same line is split at every comma
+  EXPECT_EQ(records("\"a, b\",c\n")[0].cells.size(), 3u);
+  EXPECT_EQ(message([&] { records("1,\"open\n", f); }), "t.csv:1: a quoted cell is not closed");
+}
+
 TEST(CsvReader, NumbersAreWholeCellsWithoutOverflow) {
   EXPECT_EQ(CsvReader::number("1.5e3"), 1500.0);
   EXPECT_EQ(CsvReader::number("-2"), -2.0);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "whirl/core/CsvReader.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/isolator/IsolatedMassSystem.hpp"
 #include "whirl/study/compare/CompareTables.hpp"
@@ -144,48 +145,25 @@ Results readResults(const std::string& dir, const Registry& registry) {
   return r;
 }
 
-namespace {
-
-std::vector<std::string> csvFields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else out.back() += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 Table readCsvTable(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read");
+  CsvFormat format;
+  format.metadata = false;
+  format.quotes = true;  // text cells as ResultWriter quotes them
+  CsvReader csv = CsvReader::open(path, "result table", format);
   Table t;
   t.name = std::filesystem::path(path).stem().string();
   t.title = t.name + " (" + std::filesystem::path(path).filename().string() + ")";
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(path + ": empty CSV file");
-  for (const auto& h : csvFields(line)) {
+  CsvRecord record;
+  if (!csv.next(record)) throw InputError(path + ": empty CSV file");
+  for (const auto& h : record.cells) {
     const auto open = h.rfind(" [");
     if (open != std::string::npos && h.back() == ']') t.columns.push_back({h.substr(0, open), h.substr(open + 2, h.size() - open - 3), 6});
     else t.columns.push_back({h, "", 6});
   }
-  for (long n = 2; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    const auto f = csvFields(line);
+  while (csv.next(record)) {
+    const auto& f = record.cells;
     if (f.size() != t.columns.size())
-      throw InputError(path + ":" + std::to_string(n) + ": " + std::to_string(f.size()) + " fields for " +
+      throw InputError(csv.where(record) + ": " + std::to_string(f.size()) + " fields for " +
                        std::to_string(t.columns.size()) + " columns");
     std::vector<Cell> row;
     for (std::size_t c = 0; c < f.size(); ++c) {

@@ -35,7 +35,38 @@ CsvReader CsvReader::open(const std::string& path, const std::string& what, cons
 CsvReader::CsvReader(std::string text, std::string name, const CsvFormat& format)
     : text_(std::move(text)), file_(std::move(name)), format_(format) {}
 
+std::vector<std::string> CsvReader::splitQuoted(const std::string& line) const {
+  std::vector<std::string> out;
+  std::string cell;
+  bool quoted = false, was_quoted = false;
+  auto finish = [&] {
+    out.push_back(was_quoted ? cell : trim(cell));
+    cell.clear();
+    was_quoted = false;
+  };
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c != '"') cell += c;
+      else if (i + 1 < line.size() && line[i + 1] == '"') cell += '"', ++i;
+      else quoted = false;
+    } else if (c == '"') {
+      quoted = was_quoted = true;
+      cell.clear();  // blanks before the opening quote are not part of the cell
+    } else if (format_.separators.find(c) != std::string::npos) {
+      if (!(format_.merge_separators && trim(cell).empty() && !was_quoted)) finish();
+      else cell.clear();
+    } else if (!was_quoted) {
+      cell += c;  // text after a closing quote is ignored
+    }
+  }
+  if (quoted) throw InputError(file_ + ":" + std::to_string(line_) + ": a quoted cell is not closed");
+  if (!(format_.merge_separators && trim(cell).empty() && !was_quoted)) finish();
+  return out;
+}
+
 std::vector<std::string> CsvReader::split(const std::string& line) const {
+  if (format_.quotes) return splitQuoted(line);
   std::vector<std::string> out;
   std::size_t begin = 0;
   while (true) {

@@ -10,7 +10,8 @@
 /// - every other line is a record: its cells split at the format's separators and trimmed
 ///   of blanks, and its text as written (for messages).
 /// Cells become numbers only through CsvReader::number(), the one rule for what a number is.
-/// Used by the isolator's time histories and PSD tables (whirl/isolator/TimeHistoryReader.hpp).
+/// Used by the isolator's time histories and PSD tables (whirl/isolator/TimeHistoryReader.hpp)
+/// and by the report's reader of result folders (quoted text cells).
 ///
 /// CsvTable is the numeric table with units in its header that the bearing plugins read
 /// (coefficient tables, dimensionless fluid-film tables, stiffness-versus-speed tables):
@@ -40,6 +41,10 @@ struct CsvFormat {
   bool merge_separators = false;
   /// True: `#! key = value` lines are metadata. False: they are comments like any '#' line.
   bool metadata = true;
+  /// True: a cell may be quoted ("a, b"): separators inside are text, "" is one quote, and the
+  /// text between the quotes is kept as written (not trimmed). Whirl's own result tables quote
+  /// their text cells this way.
+  bool quotes = false;
 };
 
 /// One data line of a CSV text.
@@ -72,6 +77,7 @@ class WHIRL_API CsvReader {
 
  private:
   std::vector<std::string> split(const std::string& line) const;
+  std::vector<std::string> splitQuoted(const std::string& line) const;
 
   std::string text_, file_;
   CsvFormat format_;
