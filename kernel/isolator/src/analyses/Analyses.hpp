@@ -1,26 +1,31 @@
 #pragma once
-// The built-in isolated-mass analyses (not installed): each file of this folder defines one or
-// a few, with a function returning its registration record and one making it.
-// IsolatorAnalyses.cpp registers them.
+// The built-in isolated-mass analyses (not installed). Each file of this folder defines one or a
+// few: a function returning the analysis' registration record (key, study keys, tables,
+// figures) and one making it. WHIRL_ISOLATOR_ANALYSES lists them, once: the list declares both
+// functions of each and IsolatorAnalyses.cpp registers them in this order.
+//
+// Adding an analysis: one new file in this folder defining `AnalysisInfo nameInfo()` and
+// `std::unique_ptr<Analysis> makeName(const ParamSet&)`, and one line X(name, Name) below
+// (docs/architecture.md, "Adding an analysis").
 #include <memory>
 
 #include "whirl/analysis/Analysis.hpp"
 
+#define WHIRL_ISOLATOR_ANALYSES(X) \
+  X(modes, Modes) \
+  X(transmissibility, Transmissibility) \
+  X(sine, Sine) \
+  X(random, Random) \
+  X(halfSine, HalfSine) \
+  X(arbitrary, Arbitrary) \
+  X(static, Static)
+
 namespace whirl::isolator::analyses {
 
-AnalysisInfo modesInfo();
-std::unique_ptr<Analysis> makeModes(const ParamSet& p);
-AnalysisInfo transmissibilityInfo();
-std::unique_ptr<Analysis> makeTransmissibility(const ParamSet& p);
-AnalysisInfo sineInfo();
-std::unique_ptr<Analysis> makeSine(const ParamSet& p);
-AnalysisInfo randomInfo();
-std::unique_ptr<Analysis> makeRandom(const ParamSet& p);
-AnalysisInfo halfSineInfo();
-std::unique_ptr<Analysis> makeHalfSine(const ParamSet& p);
-AnalysisInfo arbitraryInfo();
-std::unique_ptr<Analysis> makeArbitrary(const ParamSet& p);
-AnalysisInfo staticInfo();
-std::unique_ptr<Analysis> makeStatic(const ParamSet& p);
+#define WHIRL_DECLARE_ANALYSIS(lower, Upper) \
+  AnalysisInfo lower##Info();                \
+  std::unique_ptr<Analysis> make##Upper(const ParamSet& p);
+WHIRL_ISOLATOR_ANALYSES(WHIRL_DECLARE_ANALYSIS)
+#undef WHIRL_DECLARE_ANALYSIS
 
 }  // namespace whirl::isolator::analyses

@@ -6,13 +6,9 @@ namespace whirl::isolator {
 
 void registerIsolatorAnalyses(Registry& registry) {
   using namespace analyses;
-  registry.add<Analysis>(modesInfo(), makeModes);
-  registry.add<Analysis>(transmissibilityInfo(), makeTransmissibility);
-  registry.add<Analysis>(sineInfo(), makeSine);
-  registry.add<Analysis>(randomInfo(), makeRandom);
-  registry.add<Analysis>(halfSineInfo(), makeHalfSine);
-  registry.add<Analysis>(arbitraryInfo(), makeArbitrary);
-  registry.add<Analysis>(staticInfo(), makeStatic);
+#define WHIRL_REGISTER_ANALYSIS(lower, Upper) registry.add<Analysis>(lower##Info(), make##Upper);
+  WHIRL_ISOLATOR_ANALYSES(WHIRL_REGISTER_ANALYSIS)
+#undef WHIRL_REGISTER_ANALYSIS
 }
 
 }  // namespace whirl::isolator

@@ -1,38 +1,37 @@
 #pragma once
-// The built-in rotor analyses: each file of this folder defines one or a few, with a function
-// returning its registration record and one making it (not installed). RotorAnalyses.cpp
-// registers them.
+// The built-in rotor analyses (not installed). Each file of this folder defines one or a
+// few: a function returning the analysis' registration record (key, study keys, tables,
+// figures) and one making it. WHIRL_ROTOR_ANALYSES lists them, once: the list declares both
+// functions of each and RotorAnalyses.cpp registers them in this order.
+//
+// Adding an analysis: one new file in this folder defining `AnalysisInfo nameInfo()` and
+// `std::unique_ptr<Analysis> makeName(const ParamSet&)`, and one line X(name, Name) below
+// (docs/architecture.md, "Adding an analysis").
 #include <memory>
 
 #include "whirl/analysis/Analysis.hpp"
 
+#define WHIRL_ROTOR_ANALYSES(X) \
+  X(naturalFrequencies, NaturalFrequencies) \
+  X(criticalSpeeds, CriticalSpeeds) \
+  X(staticLoads, StaticLoads) \
+  X(campbell, Campbell) \
+  X(torsionalFrequencies, TorsionalFrequencies) \
+  X(holzerListing, HolzerListing) \
+  X(torsionalResponse, TorsionalResponse) \
+  X(resonances, Resonances) \
+  X(levelOneListing, LevelOneListing) \
+  X(dampedModes, DampedModes) \
+  X(dampedCriticalSpeeds, DampedCriticalSpeeds) \
+  X(unbalanceResponse, UnbalanceResponse) \
+  X(asynchronousResponse, AsynchronousResponse)
+
 namespace whirl::rotor_analyses {
 
-AnalysisInfo naturalFrequenciesInfo();
-std::unique_ptr<Analysis> makeNaturalFrequencies(const ParamSet& p);
-AnalysisInfo criticalSpeedsInfo();
-std::unique_ptr<Analysis> makeCriticalSpeeds(const ParamSet& p);
-AnalysisInfo staticLoadsInfo();
-std::unique_ptr<Analysis> makeStaticLoads(const ParamSet& p);
-AnalysisInfo campbellInfo();
-std::unique_ptr<Analysis> makeCampbell(const ParamSet& p);
-AnalysisInfo torsionalFrequenciesInfo();
-std::unique_ptr<Analysis> makeTorsionalFrequencies(const ParamSet& p);
-AnalysisInfo holzerListingInfo();
-std::unique_ptr<Analysis> makeHolzerListing(const ParamSet& p);
-AnalysisInfo torsionalResponseInfo();
-std::unique_ptr<Analysis> makeTorsionalResponse(const ParamSet& p);
-AnalysisInfo resonancesInfo();
-std::unique_ptr<Analysis> makeResonances(const ParamSet& p);
-AnalysisInfo levelOneListingInfo();
-std::unique_ptr<Analysis> makeLevelOneListing(const ParamSet& p);
-AnalysisInfo dampedModesInfo();
-std::unique_ptr<Analysis> makeDampedModes(const ParamSet& p);
-AnalysisInfo dampedCriticalSpeedsInfo();
-std::unique_ptr<Analysis> makeDampedCriticalSpeeds(const ParamSet& p);
-AnalysisInfo unbalanceResponseInfo();
-std::unique_ptr<Analysis> makeUnbalanceResponse(const ParamSet& p);
-AnalysisInfo asynchronousResponseInfo();
-std::unique_ptr<Analysis> makeAsynchronousResponse(const ParamSet& p);
+#define WHIRL_DECLARE_ANALYSIS(lower, Upper) \
+  AnalysisInfo lower##Info();                \
+  std::unique_ptr<Analysis> make##Upper(const ParamSet& p);
+WHIRL_ROTOR_ANALYSES(WHIRL_DECLARE_ANALYSIS)
+#undef WHIRL_DECLARE_ANALYSIS
 
 }  // namespace whirl::rotor_analyses
