@@ -209,3 +209,37 @@ TEST(Compare, MalformedExactValuesFileNamesTheLine) {
             std::string::npos)
       << r.err;
 }
+
+// issue 15 item 17: compare on resonances gave an empty table with no note. Resonances are now
+// followed (a resonance frequency per speed, whirl and mode); a listing is named as not
+// compared; a run of nothing compare can follow is an error naming what it can follow.
+TEST(Compare, ResonancesAreComparedAndListingsAreNamedAsNotCompared) {
+  const std::string model = kSource + "/models/tonnesen_lund/soft_mounted.toml";
+  const std::string study = kSource + "/models/tonnesen_lund/study4_async_resonances.ini";
+  const std::string dir = outputDir("resonances");
+  Outcome r = compare({model, "-c", study, "--set", "analysis.run=resonances@half_speed, resonances@near_sync, holzer_listing", "--vary",
+                       "resonances.points=8,16", "-o", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = readCsv(dir + "/compare.csv");
+  ASSERT_EQ(rows.size(), 8u) << "two instances, forward and backward resonance, two combinations";
+  for (const auto& row : rows) {
+    const std::string& id = row.at("quantity");
+    const bool half = id.rfind("resonances@half_speed; speed 8000 rpm; whirl ", 0) == 0;
+    EXPECT_TRUE(half || id.rfind("resonances@near_sync; speed 8000 rpm; whirl ", 0) == 0) << id;
+    const double f = number(row, "value");  // study4: 67.7 and 68.6 Hz near half speed, 95.2 and 100.3 Hz near 1x
+    EXPECT_GT(f, half ? 67.0 : 95.0) << id;
+    EXPECT_LT(f, half ? 69.0 : 101.0) << id;
+    EXPECT_LT(std::fabs(number(row, "relative difference [-]")), 1e-9) << "newton: the grid only brackets";
+  }
+  EXPECT_NE(r.out.find("- note: not compared (their tables hold no quantity compare follows: listings, response "
+                       "curves): holzer_listing; compare follows "),
+            std::string::npos)
+      << r.out;
+  r = compare({model, "-c", study, "--set", "analysis.run=holzer_listing", "--vary", "search.method=newton,spline", "-o",
+               outputDir("listing_only")});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("none of the analyses of this run (holzer_listing) has a quantity compare follows; it compares "
+                       "asynchronous_response, campbell, critical_speeds"),
+            std::string::npos)
+      << r.err;
+}

@@ -32,8 +32,9 @@ const TableSpecPtr& tables::transmissibility::curve() {
 const TableSpecPtr& tables::transmissibility::peaks() {
   static const TableSpecPtr t = declareTable(
       "transmissibility_peaks", "Transmissibility peaks over the grid (acceleration G/G, relative displacement per G)",
-      {keyColumn("input"), keyColumn("response"), valueColumn("peak", ColumnUnit::fixed("")), infoColumn("unit"),
-       valueColumn("at", ColumnUnit::fixed("Hz"), 6)});
+      {keyColumn("input"), keyColumn("response"), valueColumn("peak", ColumnUnit::fixed(""), 6, true), infoColumn("unit"),
+       valueColumn("at", ColumnUnit::fixed("Hz"), 6, true)},
+      TableOutput::Report, CompareRows::Rows);
   return t;
 }
 const TableSpecPtr& tables::sine::response() {

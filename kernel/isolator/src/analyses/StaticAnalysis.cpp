@@ -12,8 +12,9 @@ using namespace isolator::analyses;
 const TableSpecPtr& tables::static_acceleration::response() {
   static const TableSpecPtr t = declareTable(
       "static", "Rigid-body acceleration ({acceleration}) G: CG displacement and rotation",
-      {keyColumn("axis"), valueColumn("displacement", ColumnUnit::of(Quantity::Length), 6),
-       valueColumn("rotation", ColumnUnit::fixed("rad"), 6)});
+      {keyColumn("axis"), valueColumn("displacement", ColumnUnit::of(Quantity::Length), 6, true),
+       valueColumn("rotation", ColumnUnit::fixed("rad"), 6, true)},
+      TableOutput::Report, CompareRows::Rows);
   return t;
 }
 const TableSpecPtr& tables::static_acceleration::isolators() {

@@ -23,7 +23,8 @@ const TableSpecPtr& tables::campbell_crossings::spec() {
   static const TableSpecPtr t =
       declareTable("campbell_crossings", "Order-line crossings (critical speeds, exact)",
                    {keyColumn("order", ColumnUnit::fixed("-")), keyColumn("whirl"),
-                    valueColumn("speed", ColumnUnit::fixed("rpm"), 10), valueColumn("frequency", ColumnUnit::fixed("Hz"), 10)});
+                    valueColumn("speed", ColumnUnit::fixed("rpm"), 10, true), valueColumn("frequency", ColumnUnit::fixed("Hz"), 10)},
+                   TableOutput::Report, CompareRows::Roots);
   return t;
 }
 

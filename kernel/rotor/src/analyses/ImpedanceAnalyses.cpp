@@ -19,7 +19,8 @@ const TableSpecPtr& resonances::spec() {
   static const TableSpecPtr t = declareTable(
       "resonances", "Asynchronous resonances (Level II, undamped; coupled when a bearing is anisotropic)",
       {keyColumn("speed", ColumnUnit::fixed("rpm"), 8), keyColumn("whirl"), modeColumn(),
-       valueColumn("frequency", ColumnUnit::fixed("Hz"), 10, true), infoColumn("error estimate", ColumnUnit::fixed("Hz"), 2)});
+       valueColumn("frequency", ColumnUnit::fixed("Hz"), 10, true), infoColumn("error estimate", ColumnUnit::fixed("Hz"), 2)},
+      TableOutput::Report, CompareRows::Roots);
   return t;
 }
 

@@ -11,9 +11,10 @@ const TableSpecPtr& tables::static_loads::spec() {
     const ColumnUnit F = ColumnUnit::of(Quantity::Force), M = ColumnUnit::of(Quantity::Moment),
                      L = ColumnUnit::of(Quantity::Length);
     return declareTable("static_loads", "Static bearing loads (gravity along +x; + = rotor pushes the bearing along +x)",
-                        {keyColumn("bearing"), infoColumn("station"), valueColumn("load x", F), valueColumn("load y", F),
-                         valueColumn("moment x", M), valueColumn("moment y", M), valueColumn("deflection x", L),
-                         valueColumn("deflection y", L)});
+                        {keyColumn("bearing"), infoColumn("station"), valueColumn("load x", F, 6, true),
+                         valueColumn("load y", F, 6, true), valueColumn("moment x", M, 6, true),
+                         valueColumn("moment y", M, 6, true), valueColumn("deflection x", L), valueColumn("deflection y", L)},
+                        TableOutput::Report, CompareRows::Rows);
   }();
   return t;
 }

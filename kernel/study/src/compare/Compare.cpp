@@ -43,6 +43,43 @@ StudyOptions optionsFor(const CompareOptions& o, const Combination& c, std::size
   return r;
 }
 
+/// True if `a` declares a table with quantities compare follows.
+bool followed(const AnalysisInfo& a) {
+  for (const auto& t : a.tables) {
+    if (t->compare == CompareRows::None) continue;
+    for (const auto& c : t->columns)
+      if (c.tracked) return true;
+  }
+  return false;
+}
+
+/// The analyses (of `kind` models) compare follows, comma separated.
+std::string followedAnalyses(const Registry& registry, const std::string& kind) {
+  std::string list;
+  for (const auto& key : registry.keys<Analysis>()) {
+    const AnalysisInfo& a = registry.info<Analysis>(key);
+    if (a.system == kind && followed(a)) list += (list.empty() ? "" : ", ") + key;
+  }
+  return list;
+}
+
+/// The entries of analysis.run that compare cannot follow (their tables declare no compared
+/// quantity: listings, response curves); InputError if it can follow none of them.
+std::vector<std::string> unfollowedEntries(const Registry& registry, const std::vector<std::string>& entries,
+                                           const std::string& kind) {
+  std::vector<std::string> out;
+  for (const auto& e : entries)
+    if (!followed(registry.info<Analysis>(e.substr(0, e.find('@'))))) out.push_back(e);
+  if (!entries.empty() && out.size() == entries.size()) {
+    std::string run;
+    for (const auto& e : entries) run += (run.empty() ? "" : ", ") + e;
+    throw InputError("whirl compare: none of the analyses of this run (" + run +
+                     ") has a quantity compare follows; it compares " + followedAnalyses(registry, kind) +
+                     " (the columns marked 'compared' in docs/reference/analyses.md)");
+  }
+  return out;
+}
+
 }  // namespace
 
 int runComparison(const Registry& registry, const CompareOptions& o, std::ostream& out, Progress& progress) {
@@ -65,14 +102,21 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
   }
 
   // every combination is read and checked before anything runs
+  std::vector<std::string> entries;  // every analysis.run entry of any combination, in order
+  std::string kind;
   for (std::size_t c = 0; c < combos.size(); ++c) {
     try {
       const Study check(registry, optionsFor(o, combos[c], c));
+      kind = check.kind();
+      for (const auto& e : check.entries())
+        if (std::find(entries.begin(), entries.end(), e) == entries.end()) entries.push_back(e);
     } catch (const InputError& e) {
       throw InputError("combination " + std::to_string(c + 1) + " of " + std::to_string(combos.size()) + " (" +
                        combos[c].label() + "): " + e.what());
     }
   }
+  std::string not_compared;
+  for (const auto& e : unfollowedEntries(registry, entries, kind)) not_compared += (not_compared.empty() ? "" : ", ") + e;
 
   out << "Whirl compare: " << o.run.model_path << ", " << combos.size() << " combinations; reference: "
       << reference.description << "\n";
@@ -123,6 +167,7 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
     record.settings["vary " + o.axes[a].key] = list;
   }
   for (const auto& s : o.run.overrides) record.settings["set " + s.substr(0, s.find('='))] = s.substr(s.find('=') + 1);
+  if (!not_compared.empty()) record.info["not_compared"] = not_compared;
   for (const auto& id : tables.unused_exact) record.warnings.push_back("exact value never produced: " + id);
   if (reference.combination >= 0 && !runs[std::size_t(reference.combination)].failure.empty())
     record.warnings.push_back("the reference combination failed: nothing could be compared with it");
@@ -140,6 +185,9 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
     writeMarkdown(t, md);
     md << "\n";
   }
+  if (!not_compared.empty())
+    md << "- note: not compared (their tables hold no quantity compare follows: listings, response curves): "
+       << not_compared << "; compare follows " << followedAnalyses(registry, kind) << "\n";
   for (const auto& w : record.warnings) md << "- warning: " << w << "\n";
   std::ofstream((dir / "compare.md").string()) << md.str();
   out << "\n" << md.str() << "\nResults written to " << o.output_dir
