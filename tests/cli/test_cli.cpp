@@ -317,3 +317,25 @@ TEST(BrokenStudy, TypoEmptyWindowAndTooFewPoints) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("--set natural_frequencies.f_max_hz: parameter 'f_max_hz' = 'abc' is not a finite real number"), std::string::npos) << r.err;
 }
+
+TEST(Cli, RepeatedWarningsArePrintedOncePerKindAndKeptInFull) {
+  // issue 15 item 18: "found 1 of the 3 modes sought" was printed for every speed and window
+  const fs::path out = scratch() / "warnings";
+  const Result r = runCli("run " + model("jeffcott_damped") +
+                          " --set analysis.run=damped_modes --set damped_modes.speeds_rpm=0,1000,2000,3000,4000"
+                          " --set damped_modes.modes=3 --set damped_modes.cross_check=false -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(r.out, "found 1 of the 3 modes sought"), 1) << r.out;
+  EXPECT_NE(r.out.find("0 rpm, window 1 (23 Hz - 35 Hz), forward: found 1 of the 3 modes sought in [23 Hz, 35 Hz] "
+                       "(and 4 more like it; every one in results.json)"),
+            std::string::npos)
+      << r.out;
+  const std::string json = whirl::test::slurpFile(out / "results.json");
+  EXPECT_EQ(count(json, "found 1 of the 3 modes sought"), 5) << "one per speed in results.json";
+  for (const char* speed : {"\"0 rpm,", "\"1000 rpm,", "\"4000 rpm,"}) EXPECT_NE(json.find(speed), std::string::npos) << speed;
+}

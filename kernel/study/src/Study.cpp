@@ -4,6 +4,8 @@
 #include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <map>
+#include <regex>
 #include <set>
 
 #include "StudySystems.hpp"
@@ -20,6 +22,47 @@ struct Study::Planned {
 };
 
 namespace {
+
+/// A warning's kind: its text with every number replaced by '#' ("found # of the # modes sought
+/// at # rpm" for every window and speed).
+std::string warningKind(const std::string& text) {
+  static const std::regex number(R"([-+]?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)");
+  return std::regex_replace(text, number, "#");
+}
+
+/// Warnings printed once per kind per analysis. In the report of one analysis' results `r`, the
+/// first warning of each kind stays, followed by how many more of that kind there are; the
+/// others go (they all stay in r.warnings, i.e. results.json). A warning already given by an
+/// earlier analysis of the run (`given`) is dropped from both.
+void summarizeWarnings(Results& r, std::set<std::string>& given) {
+  const std::string prefix = "  warning: ";
+  std::map<std::string, std::size_t> first;  // kind -> report entry of its first warning
+  std::map<std::string, int> more;
+  std::set<std::string> here;
+  std::vector<ReportEntry> report;
+  for (auto& e : r.report) {
+    if (e.table >= 0 || e.text.rfind(prefix, 0) != 0) {
+      report.push_back(std::move(e));
+      continue;
+    }
+    const std::string w = e.text.substr(prefix.size());
+    if (given.count(w) || !here.insert(w).second) continue;  // the same warning again
+    const std::string kind = warningKind(w);
+    if (first.count(kind)) {
+      ++more[kind];
+      continue;
+    }
+    first[kind] = report.size();
+    report.push_back(std::move(e));
+  }
+  for (const auto& [kind, n] : more)
+    report[first[kind]].text += " (and " + std::to_string(n) + " more like it; every one in results.json)";
+  r.report = std::move(report);
+  std::vector<std::string> kept;
+  for (auto& w : r.warnings)
+    if (given.insert(w).second) kept.push_back(std::move(w));
+  r.warnings = std::move(kept);
+}
 
 bool validInstanceLabel(const std::string& label) {
   if (label.empty()) return false;
@@ -108,9 +151,11 @@ void Study::plan(const Registry& registry, const StudyOptions& opt) {
 
 Results Study::run(Progress& progress, const std::function<void(const Results& part)>& done) {
   Results all = header_;
+  std::set<std::string> given(all.warnings.begin(), all.warnings.end());
   const auto started = std::chrono::steady_clock::now();
   for (auto& p : analyses_) {
     Results r = p.analysis->run(*system_, progress);
+    summarizeWarnings(r, given);
     if (!p.label.empty()) r.report.insert(r.report.begin(), ReportEntry{-1, "[instance " + p.label + "]"});
     if (done) done(r);
     if (!p.label.empty())  // an instance: its tables are named TABLE@LABEL and titled with the label

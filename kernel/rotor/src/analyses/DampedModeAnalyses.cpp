@@ -176,7 +176,7 @@ class DampedModes final : public Analysis {
     }
     if (ctx_.other()) {
       const auto o = dampedModes(l2, rotor.element(), *ctx_.other(), rq_);
-      for (const auto& w : o.warnings) r.warn(w);
+      for (const auto& w : o.warnings) r.warn("cross-check (" + ctx_.otherKey() + "): " + w);
       r.add(crossCheck(run, o, out));
       r.line("");
     }
