@@ -339,3 +339,30 @@ TEST(Cli, RepeatedWarningsArePrintedOncePerKindAndKeptInFull) {
   EXPECT_EQ(count(json, "found 1 of the 3 modes sought"), 5) << "one per speed in results.json";
   for (const char* speed : {"\"0 rpm,", "\"1000 rpm,", "\"4000 rpm,"}) EXPECT_NE(json.find(speed), std::string::npos) << speed;
 }
+
+TEST(Cli, PeaksWithoutANearbyDampedModeAreATableNoteNotWarnings) {
+  // issue 15 item 10: a 200-speed sweep printed one warning per peak whose +-3 grid points hold
+  // no damped critical speed; that is information for the resonance table
+  const fs::path out = scratch() / "lonely_peaks";
+  const Result r = runCli("run " + std::string(WHIRL_SOURCE_DIR) + "/models/tonnesen_lund/model.toml -c " +
+                          std::string(WHIRL_SOURCE_DIR) + "/models/tonnesen_lund/study3_unbalance.ini" +
+                          " --set unbalance_response.points=200 -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("warning: station"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("note: 4 of 4 peaks have no damped mode near them (see 'note'); the damped search's messages "
+                       "are in results.json"),
+            std::string::npos)
+      << r.out;
+  const auto rows = csv(out / "unbalance_response_resonances@low.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].back(), "note");
+  const auto peaks = csv(out / "unbalance_response_peaks@low.csv");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][0], peaks[i][0]) << "one row per peak, its station";
+    EXPECT_EQ(rows[i][1], peaks[i][1]) << "at the peak's speed";
+    EXPECT_EQ(rows[i][3], "-") << "no zeta";
+    EXPECT_NE(rows[i].back().find("no damped mode found in "), std::string::npos) << rows[i].back();
+  }
+  EXPECT_NE(whirl::test::slurpFile(out / "results.json").find("station 18 peak: window 1"), std::string::npos)
+      << "the search's own messages are kept";
+}

@@ -38,7 +38,8 @@ ResponseSpecs makeSpecs(const std::string& sec) {
                          TableOutput::Report, CompareRows::Roots);
   s.resonances = declareTable(sec + "_resonances", "Damped resonances near the peaks ({strategy}) and the response there",
                               {keyColumn("station"), valueColumn("speed", rpm, 9), valueColumn("frequency", hz, 9),
-                               valueColumn("zeta", ColumnUnit::fixed("-"), 5), valueColumn("amplitude (major)", L, 7)});
+                               valueColumn("zeta", ColumnUnit::fixed("-"), 5), valueColumn("amplitude (major)", L, 7),
+                               infoColumn("note")});
   s.along = declareTable(sec + "_along_rotor", "Response along the rotor at each peak and damped resonance",
                          {keyColumn("at"), keyColumn("speed", rpm, 8), keyColumn("frequency", hz, 8), keyColumn("station"),
                           valueColumn("z", L), valueColumn("major", L, 6), valueColumn("minor", L, 6), valueColumn("phase", deg, 5)},
@@ -96,11 +97,13 @@ void reportResponse(const std::string& sec, const tables::ResponseSpecs& specs, 
                             out.fromSI(Quantity::Length, st.z), out.fromSI(Quantity::Length, st.deflection.major),
                             out.fromSI(Quantity::Length, st.deflection.minor), st.deflection.phase * kDeg});
   };
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings, quiet;
   std::vector<double> done;
+  int lonely = 0, peaks = 0;
   for (const auto& p : responsePeaks(t, sweep, eval)) {
     if (p.response.dofs[std::size_t(p.dof)].slope) continue;
     const int stn = p.response.dofs[std::size_t(p.dof)].station + 1;
+    ++peaks;
     pk.rows.push_back({long(stn), radPerSecToRpm(p.response.spin), radPerSecToHz(p.response.nu),
                        out.fromSI(Quantity::Length, p.amplitude)});
     alongRows("peak", p.response);
@@ -114,12 +117,23 @@ void reportResponse(const std::string& sec, const tables::ResponseSpecs& specs, 
     rq.points = 9;
     rq.backward = !synchronous;
     const auto run = dampedModes(l2, element, ctx.strategy(), rq);
+    if (run.modes.empty()) {  // information for the table, not a warning: the messages go to results.json
+      const std::string unit = synchronous ? " rpm" : " Hz";
+      const double scale = synchronous ? radPerSecToRpm(1.0) : radPerSecToHz(1.0);
+      res.rows.push_back({long(stn), radPerSecToRpm(p.response.spin), radPerSecToHz(p.response.nu), std::string("-"),
+                          out.fromSI(Quantity::Length, p.amplitude),
+                          "no damped mode found in " + significant(lo * scale) + " - " + significant(hi * scale) + unit +
+                              " (the peak's 3 grid points either side)"});
+      for (const auto& w : run.warnings) quiet.push_back("station " + std::to_string(stn) + " peak: " + w);
+      ++lonely;
+      continue;
+    }
     for (const auto& w : run.warnings) warnings.push_back("station " + std::to_string(stn) + " peak: " + w);
     for (const auto& m : run.modes) {
       const double x = synchronous ? m.mode.spin : m.mode.nu;
       const ResponsePoint at = eval(x);
       res.rows.push_back({long(stn), radPerSecToRpm(at.spin), radPerSecToHz(at.nu), m.mode.zeta,
-                          out.fromSI(Quantity::Length, at.orbits[std::size_t(p.dof)].major)});
+                          out.fromSI(Quantity::Length, at.orbits[std::size_t(p.dof)].major), std::string()});
       if (std::none_of(done.begin(), done.end(), [&](double d) { return std::fabs(d - x) <= 1e-9 * x; })) {
         alongRows("damped resonance", at);
         done.push_back(x);
@@ -132,6 +146,10 @@ void reportResponse(const std::string& sec, const tables::ResponseSpecs& specs, 
   rec.line("");
   rec.add(std::move(res));
   for (const auto& w : warnings) rec.warn(w);
+  for (auto& w : quiet) rec.warnings.push_back(std::move(w));
+  if (lonely > 0)
+    rec.line("  note: " + std::to_string(lonely) + " of " + std::to_string(peaks) +
+             " peaks have no damped mode near them (see 'note'); the damped search's messages are in results.json");
   rec.line("  (" + std::to_string(sweep.size()) + " grid points; the full response, the bearing forces and the response along " +
            "the rotor are in the CSV files)");
   rec.line("");
