@@ -160,10 +160,31 @@ TEST(DeckCli, ReportLayout) {
                          " --layout report -o " + (scratch() / "lay2").string());
   EXPECT_EQ(m.code, 0) << m.err;
   EXPECT_NE(m.out.find("18.0   CRITICAL SPEED CALCULATION"), std::string::npos);
-  // the bundled study sweeps 40 points: the report's program cannot, and says so
+  // the bundled study sweeps 40 points and runs natural_frequencies, which has no report item: with
+  // nothing the report's program can print, one error names every reason
   const Result big = whirl("run " + tl("model.toml") + " --layout report -o " + (scratch() / "lay3").string());
   EXPECT_EQ(big.code, 1);
+  EXPECT_NE(big.err.find("--layout report: no analysis of this study has an item in the report's printout (critical_speeds: "),
+            std::string::npos)
+      << big.err;
   EXPECT_NE(big.err.find("critical_speeds.points asks for 40 points in a group"), std::string::npos) << big.err;
+  EXPECT_NE(big.err.find("natural_frequencies: "), std::string::npos) << big.err;
+}
+
+TEST(DeckCli, ReportLayoutOfAModelPrintsWhatHasAnItemAndNotesTheRest) {
+  // issue 15 item 2: the bundled study was refused outright because natural_frequencies has no
+  // report item; now the critical speeds are laid out and one note names what was left out
+  const fs::path out = scratch() / "lay4";
+  const Result r = whirl("run " + tl("model.toml") + " --layout report --set critical_speeds.points=11 -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("note: --layout report prints the analyses the report's program has items for; left out (their "
+                        "results are in whirl-report.txt and the CSV files): natural_frequencies: ",
+                        0),
+            0u)
+      << r.out;
+  EXPECT_NE(r.out.find("18.0   CRITICAL SPEED CALCULATION"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out / "natural_frequencies.csv")) << "the left-out analysis still ran";
+  EXPECT_NE(slurp(out / "whirl-report.txt").find("Undamped natural frequencies"), std::string::npos);
 }
 
 TEST(DeckCli, BadDeckGivesOneClearError) {

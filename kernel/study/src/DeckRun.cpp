@@ -22,6 +22,57 @@ bool isReportLayout(const std::string& layout) {
   throw InputError("--layout '" + layout + "'; valid: whirl (Whirl's tables), report (the seed report's numbered items)");
 }
 
+namespace {
+
+std::string joined(const std::vector<std::string>& v, const std::string& sep) {
+  std::string out;
+  for (const auto& x : v) out += (out.empty() ? "" : sep) + x;
+  return out;
+}
+
+/// The deck of a model file's study for the report layout: only the entries of analysis.run the
+/// report's program can express. Each entry is tried alone; one that has no report item, or
+/// exceeds the program's limits, is left out with the reason (`left_out`). InputError if none is
+/// left, naming every reason.
+Deck layoutDeck(const Registry& registry, const StudyOptions& options, std::vector<LoadedPart>& loaded,
+                std::vector<std::string>& left_out) {
+  const std::string model = options.model_path, study = studyOf(model, options.study_path);
+  std::vector<std::string> entries;
+  {
+    LoadedPart probe;
+    loadPart(probe, model, study, options.overrides);
+    entries = probe.study.words("analysis.run", {"natural_frequencies"});
+  }
+  std::vector<std::string> kept, reasons;
+  for (const auto& e : entries) {
+    std::vector<std::string> overrides = options.overrides;
+    overrides.push_back("analysis.run=" + e);
+    try {
+      std::vector<LoadedPart> one(1);
+      loadPart(one[0], model, study, overrides);
+      auto src = whirlSources(one, registry);
+      whirlToDeck(src);
+      kept.push_back(e);
+    } catch (const InputError& err) {
+      left_out.push_back(e);
+      reasons.push_back(e + ": " + err.what());
+    }
+  }
+  if (kept.empty())
+    throw InputError("--layout report: no analysis of this study has an item in the report's printout (" +
+                     joined(reasons, "; ") + ")");
+  std::vector<std::string> overrides = options.overrides;
+  overrides.push_back("analysis.run=" + joined(kept, ", "));
+  loaded.resize(1);
+  loadPart(loaded[0], model, study, overrides);
+  auto src = whirlSources(loaded, registry);
+  Deck deck = whirlToDeck(src);
+  for (std::size_t i = 0; i < left_out.size(); ++i) left_out[i] = reasons[i];
+  return deck;
+}
+
+}  // namespace
+
 void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_input, const std::string& layout,
                std::ostream& out, Progress& progress) {
   const bool report = isReportLayout(layout);
@@ -29,6 +80,7 @@ void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_
   std::vector<LoadedPart> loaded;
   std::vector<StudyOptions> runs;
   std::vector<std::vector<int>> part_groups;  // the deck's speed groups each part computes
+  std::vector<std::string> left_out;           // analyses the report layout cannot print, with the reason
   Deck deck;
   if (deck_input) {
     if (!options.study_path.empty())
@@ -53,11 +105,15 @@ void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_
         << "/\n";
   } else {
     runs.push_back(options);
-    loaded.resize(1);
     const fs::path model = options.model_path;
-    loadPart(loaded[0], model.string(), studyOf(model.string(), options.study_path), options.overrides);
-    auto src = whirlSources(loaded, registry);
-    deck = whirlToDeck(src);
+    if (report) {
+      deck = layoutDeck(registry, options, loaded, left_out);
+    } else {
+      loaded.resize(1);
+      loadPart(loaded[0], model.string(), studyOf(model.string(), options.study_path), options.overrides);
+      auto src = whirlSources(loaded, registry);
+      deck = whirlToDeck(src);
+    }
     if (runs[0].study_path.empty()) runs[0].study_path = studyOf(model.string(), "");
     part_groups.emplace_back();
     for (int g = 1; g <= int(deck.groups.size()); ++g) part_groups.back().push_back(g);
@@ -73,6 +129,10 @@ void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_
     records.push_back(runToFolder(registry, runs[k], whirl_report, progress));
     writeTextFile((fs::path(runs[k].output_dir) / "whirl-report.txt").string(), whirl_report.str());
   }
+  if (!left_out.empty())
+    out << "note: --layout report prints the analyses the report's program has items for; left out (their results "
+           "are in whirl-report.txt and the CSV files): "
+        << joined(left_out, "; ") << "\n";
   if (report) printReportLayout(deck, records, part_groups, out);
 }
 
