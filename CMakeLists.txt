@@ -41,6 +41,9 @@ endif()
 if(WHIRL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports false maybe-uninitialized warnings inside the standard library (std::regex,
+  # std::function) once the sanitizers instrument it; the Release pass keeps the check.
+  target_compile_options(whirl_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 include(cmake/WhirlPlugin.cmake)

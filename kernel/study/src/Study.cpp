@@ -5,7 +5,6 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "StudySystems.hpp"
@@ -26,8 +25,34 @@ namespace {
 /// A warning's kind: its text with every number replaced by '#' ("found # of the # modes sought
 /// at # rpm" for every window and speed).
 std::string warningKind(const std::string& text) {
-  static const std::regex number(R"([-+]?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)");
-  return std::regex_replace(text, number, "#");
+  // Parsed by hand: GCC 12 warns falsely inside std::regex under the sanitizers.
+  const auto digit = [&](std::size_t i) {
+    return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]));
+  };
+  std::string kind;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    std::size_t j = i;
+    if ((text[j] == '-' || text[j] == '+') && digit(j + 1)) ++j;
+    if (!digit(j)) {
+      kind += text[i++];
+      continue;
+    }
+    while (digit(j)) ++j;
+    if (j < text.size() && text[j] == '.')
+      for (++j; digit(j);) ++j;
+    if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
+      std::size_t k = j + 1;
+      if (k < text.size() && (text[k] == '-' || text[k] == '+')) ++k;
+      if (digit(k)) {
+        j = k;
+        while (digit(j)) ++j;
+      }
+    }
+    kind += '#';
+    i = j;
+  }
+  return kind;
 }
 
 /// Warnings printed once per kind per analysis. In the report of one analysis' results `r`, the
