@@ -39,7 +39,10 @@ if(WHIRL_WERROR)
   target_compile_options(whirl_warnings INTERFACE -Werror)
 endif()
 if(WHIRL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g1 (after the build type's flags, so they win): the instrumented build compiles in less
+  # than half the time of -O2 -g (SeedNewton.cpp: 43 s against 119 s), keeps the line tables the
+  # reports need, and -O1 is what the AddressSanitizer documentation recommends.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # GCC 12 reports false maybe-uninitialized warnings inside the standard library (std::regex,
   # std::function) once the sanitizers instrument it; the Release pass keeps the check.
