@@ -116,6 +116,66 @@ double BallBearingModel::centrifugalForce(double spin) const {
   return 0.5 * mass_ * g_.pitch_diameter * wc * wc;
 }
 
+bool BallBearingModel::innerContact(const Vec2& A, double Fc) const {
+  if (Fc > 0.0) {
+    const Vec2 V(0.0, ro_ + std::pow(Fc / outer_.stiffness_constant, 2.0 / 3.0));
+    return (A - V).norm() > ri_;  // else resting on the outer race only
+  }
+  return A.norm() > ri_ + ro_;  // else unloaded
+}
+
+Vec2 BallBearingModel::ballCentre(int j, const Vec2& A, double Fc, Mat2& Ji, Mat2& Jo) const {
+  const double Ki = inner_.stiffness_constant, Ko = outer_.stiffness_constant;
+  Vec2 V;
+  {
+    const double total = std::max(A.norm() - ri_ - ro_, 1e-12 * g_.ball_diameter);
+    const double dout = total / (1.0 + std::pow(Ko / Ki, 2.0 / 3.0));
+    V = A.normalized() * (ro_ + dout);
+  }
+  auto residual = [&](const Vec2& v, Mat2* Jg) {
+    const Vec2 g = contact(A - v, Ki, ri_, &Ji) - contact(v, Ko, ro_, &Jo) + Vec2(0.0, Fc);
+    if (Jg) *Jg = -Ji - Jo;
+    return g;
+  };
+  Mat2 Jg;
+  Vec2 g = residual(V, &Jg);
+  bool converged = false;
+  for (int it = 0; it < 100; ++it) {
+    const double scale = contact(V, Ko, ro_, nullptr).norm() + Fc + 1e-300;
+    const Vec2 step = -Jg.fullPivLu().solve(g);
+    // Converged: the residual is small against the contact loads (quadratic convergence: one
+    // more step reaches round-off), or the Newton step is at the round-off level of the ball
+    // position. The latter is the only reachable test for a ball whose contact deflections
+    // are tiny against the groove radii (a ball at the edge of the load zone, a very light
+    // load): delta is a difference of lengths ~ r_i, so its forces carry a relative round-off
+    // ~ eps r_i / delta that no iteration removes.
+    const double roundoff = 64.0 * std::numeric_limits<double>::epsilon() * (A.norm() + ro_);
+    if (g.norm() <= 1e-9 * scale || step.norm() <= roundoff) {
+      V += step;
+      g = residual(V, &Jg);
+      converged = true;
+      break;
+    }
+    double lambda = 1.0;
+    for (int ls = 0; ls < 40; ++ls) {
+      Mat2 Jt;
+      const Vec2 gt = residual(V + lambda * step, &Jt);
+      if (gt.norm() < g.norm() || ls == 39) {
+        V += lambda * step;
+        g = gt;
+        Jg = Jt;
+        break;
+      }
+      lambda *= 0.5;
+    }
+  }
+  if (!converged)
+    throw NumericalError("ball_bearing: ball equilibrium did not converge (ball " + std::to_string(j) + ", residual " +
+                         fmt(g.norm()) + " N, A = " + fmt(A(0)) + ", " + fmt(A(1)) + " m)");
+  residual(V, nullptr);  // Ji, Jo at the solution
+  return V;
+}
+
 Vec5 BallBearingModel::loads(const Vec5& q, double spin, Mat5* stiffness, std::vector<BallState>* balls) const {
   const double Fc = centrifugalForce(spin);
   const double Ki = inner_.stiffness_constant, Ko = outer_.stiffness_constant;
@@ -128,61 +188,9 @@ Vec5 BallBearingModel::loads(const Vec5& q, double spin, Mat5* stiffness, std::v
     const Vec2 A(a1_ + q(2) - Ri_ * (q(3) * c + q(4) * s), a2_ + q(0) * c + q(1) * s);
     Eigen::Matrix<double, 2, 5> T;
     T << 0, 0, 1, -Ri_ * c, -Ri_ * s, c, s, 0, 0, 0;
-    // ball equilibrium: F_i(A - V) - F_o(V) + Fc e_radial = 0 for the ball centre V
-    Vec2 V;
-    if (Fc > 0.0) {
-      V = Vec2(0.0, ro_ + std::pow(Fc / Ko, 2.0 / 3.0));
-      if (!((A - V).norm() > ri_)) continue;  // resting on the outer race only
-    } else if (!(A.norm() > ri_ + ro_)) {
-      continue;  // unloaded
-    }
-    {
-      const double total = std::max(A.norm() - ri_ - ro_, 1e-12 * g_.ball_diameter);
-      const double dout = total / (1.0 + std::pow(Ko / Ki, 2.0 / 3.0));
-      V = A.normalized() * (ro_ + dout);
-    }
+    if (!innerContact(A, Fc)) continue;
     Mat2 Ji, Jo;
-    auto residual = [&](const Vec2& v, Mat2* Jg) {
-      const Vec2 g = contact(A - v, Ki, ri_, &Ji) - contact(v, Ko, ro_, &Jo) + Vec2(0.0, Fc);
-      if (Jg) *Jg = -Ji - Jo;
-      return g;
-    };
-    Mat2 Jg;
-    Vec2 g = residual(V, &Jg);
-    bool converged = false;
-    for (int it = 0; it < 100; ++it) {
-      const double scale = contact(V, Ko, ro_, nullptr).norm() + Fc + 1e-300;
-      const Vec2 step = -Jg.fullPivLu().solve(g);
-      // Converged: the residual is small against the contact loads (quadratic convergence: one
-      // more step reaches round-off), or the Newton step is at the round-off level of the ball
-      // position. The latter is the only reachable test for a ball whose contact deflections
-      // are tiny against the groove radii (a ball at the edge of the load zone, a very light
-      // load): delta is a difference of lengths ~ r_i, so its forces carry a relative round-off
-      // ~ eps r_i / delta that no iteration removes.
-      const double roundoff = 64.0 * std::numeric_limits<double>::epsilon() * (A.norm() + ro_);
-      if (g.norm() <= 1e-9 * scale || step.norm() <= roundoff) {
-        V += step;
-        g = residual(V, &Jg);
-        converged = true;
-        break;
-      }
-      double lambda = 1.0;
-      for (int ls = 0; ls < 40; ++ls) {
-        Mat2 Jt;
-        const Vec2 gt = residual(V + lambda * step, &Jt);
-        if (gt.norm() < g.norm() || ls == 39) {
-          V += lambda * step;
-          g = gt;
-          Jg = Jt;
-          break;
-        }
-        lambda *= 0.5;
-      }
-    }
-    if (!converged)
-      throw NumericalError("ball_bearing: ball equilibrium did not converge (ball " + std::to_string(j) + ", residual " +
-                           fmt(g.norm()) + " N, A = " + fmt(A(0)) + ", " + fmt(A(1)) + " m)");
-    residual(V, nullptr);  // Ji, Jo at the solution
+    const Vec2 V = ballCentre(j, A, Fc, Ji, Jo);
     const Vec2 f = contact(A - V, Ki, ri_, nullptr);
     P += T.transpose() * f;
     if (stiffness) {

@@ -80,6 +80,16 @@ class BallBearingModel {
   const BallGeometry& geometry() const { return g_; }
 
  private:
+  // steps of loads(), per ball; A: curvature-centre offset (axial, radial) of the inner groove
+  // from the outer groove, Fc: centrifugal force
+  /// True if the ball touches the inner race (not unloaded, not resting on the outer race only).
+  bool innerContact(const Eigen::Vector2d& A, double Fc) const;
+  /// The centre V of ball j in equilibrium, F_i(A - V) - F_o(V) + Fc e_radial = 0 (damped
+  /// Newton from the Hertzian split of the overlap), and the contacts' Jacobians Ji, Jo there;
+  /// NumericalError if it does not converge.
+  Eigen::Vector2d ballCentre(int j, const Eigen::Vector2d& A, double Fc, Eigen::Matrix2d& Ji,
+                             Eigen::Matrix2d& Jo) const;
+
   BallGeometry g_;
   HertzContact inner_, outer_;
   double A0_ = 0, a1_ = 0, a2_ = 0, ri_ = 0, ro_ = 0, Ri_ = 0, mass_ = 0;

@@ -88,107 +88,125 @@ BearingCoefficients FluidFilmBearing::coefficients(double spin, double) const {
   return c;
 }
 
+namespace {
+
+/// The `fluid_film_table` bearing of parameters p: a CSV file or a built-in table, its L/D
+/// checked against the bearing's unless check_ld = false.
+std::unique_ptr<BearingImpedance> makeTableBearing(const ParamSet& p) {
+  const JournalData j = journalData(p, "fluid_film_table");
+  const bool file = p.has("table"), builtin = !p.text("builtin").empty();
+  if (file == builtin)
+    throw InputError("bearing 'fluid_film_table' needs exactly one of 'table' (a CSV file) or 'builtin'");
+  std::shared_ptr<FluidFilmTable> t;
+  if (file) {
+    t = std::make_shared<FluidFilmTable>(CsvTable::read(p.text("table")));
+  } else {
+    for (const auto& [name, text] : builtinTables())
+      if (name == p.text("builtin")) t = std::make_shared<FluidFilmTable>(CsvTable::parse(text, "builtin:" + name));
+  }
+  const double ld = j.length / j.diameter;
+  if (p.boolean("check_ld") && std::isfinite(t->lengthOverDiameter()) &&
+      std::fabs(t->lengthOverDiameter() - ld) > 0.01 * ld) {
+    throw InputError("bearing 'fluid_film_table': table " + t->file() + " is for L/D = " +
+                     fmt(t->lengthOverDiameter()) + ", the bearing has L/D = " + fmt(ld) +
+                     " (set check_ld = false to use it anyway)");
+  }
+  return std::make_unique<FluidFilmBearing>(
+      j, [t](double S) { return t->at(S); }, "fluid_film_table " + t->file(), false, p.boolean("tilt_coefficients"));
+}
+
+/// Registers `fluid_film_table`: a dimensionless coefficient table against S.
+void registerTable(Registry& registry) {
+  ParamSchema s;
+  declareJournal(s);
+  s.path("table", "CSV table of dimensionless coefficients against S (docs/bearings.md); or use 'builtin'");
+  std::vector<std::string> names;
+  for (const auto& t : builtinTables()) names.push_back(t.first);
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  names.insert(names.begin(), "");
+  s.text("builtin", "", names, "a table shipped with the plugin: " + list);
+  s.boolean("check_ld", true, "require the table's L/D (metadata) to match length/diameter within 1 %");
+  s.boolean("tilt_coefficients", false, "also return the angular (journal tilt) coefficients of the table");
+  registry.add<BearingImpedance>(
+      "fluid_film_table",
+      "plain journal bearing from a dimensionless coefficient table vs Sommerfeld number (spline in ln S)",
+      std::move(s), makeTableBearing);
+}
+
+/// Registers `short_bearing`: the closed-form short-bearing (Ocvirk) coefficients.
+void registerShortBearing(Registry& registry) {
+  ParamSchema s;
+  declareJournal(s);
+  registry.add<BearingImpedance>(
+      "short_bearing", "plain 360 deg journal bearing, closed-form short-bearing (Ocvirk) coefficients",
+      std::move(s), [](const ParamSet& p) -> std::unique_ptr<BearingImpedance> {
+        const JournalData j = journalData(p, "short_bearing");
+        const double ld = j.length / j.diameter;
+        return std::make_unique<FluidFilmBearing>(
+            j, [ld](double S) { return shortBearing(shortBearingEccentricity(S, ld), ld); }, "short_bearing",
+            false);
+      });
+}
+
+/// The `reynolds_journal` bearing of parameters p: a Reynolds solver on the given grid, or on
+/// the one chosen from L/D.
+std::unique_ptr<BearingImpedance> makeReynoldsBearing(const ParamSet& p) {
+  const JournalData j = journalData(p, "reynolds_journal");
+  ReynoldsOptions o;
+  o.length_over_diameter = j.length / j.diameter;
+  o.groove_width = p.real("groove_width_deg") * 3.14159265358979323846 / 180.0;
+  o.cavitation = parseCavitation(p.text("cavitation"));
+  const ReynoldsGrid grid =
+      automaticGrid(o.length_over_diameter, p.has("grid_theta") ? int(p.integer("grid_theta")) : 0);
+  o.n_theta = grid.n_theta;
+  o.n_axial = p.has("grid_axial") ? int(p.integer("grid_axial")) : grid.n_axial;
+  auto solver = std::make_shared<ReynoldsSolver>(o);
+  return std::make_unique<FluidFilmBearing>(
+      j, [solver](double S) { return solver->atSommerfeld(S); },
+      "reynolds_journal (grid " + std::to_string(o.n_theta) + " x " + std::to_string(o.n_axial) + ")", true,
+      p.boolean("tilt_coefficients"));
+}
+
+/// Registers `reynolds_journal`: the finite-length Reynolds equation.
+void registerReynolds(Registry& registry) {
+  ParamSchema s;
+  declareJournal(s);
+  s.real("groove_width_deg", 0.0, Quantity::Dimensionless,
+         "[deg] width of each of two axial grooves at +-90 deg from the load (0: 360 deg film)", 0.0, 89.0);
+  s.text("cavitation", "reynolds", {"reynolds", "half_sommerfeld", "none"},
+         "film-rupture condition: reynolds (Swift-Stieber), half_sommerfeld (Guembel), none");
+  // No default value: an unset grid is chosen from L/D (automaticGrid); the bearing's
+  // messages name the grid used.
+  auto gridParameter = [&s](const char* key, const char* description, long lo, long hi) {
+    ParamSpec spec;
+    spec.name = key;
+    spec.type = ParamType::Integer;
+    spec.min = double(lo);
+    spec.max = double(hi);
+    spec.description = description;
+    s.add(std::move(spec));
+  };
+  gridParameter("grid_theta",
+                "circumferential cells of the finite-difference grid (unset: from L/D, max(240, 14 pi D/L) "
+                "rounded up to a multiple of 8, at most 2000; docs/bearings.md)",
+                12, 2000);
+  gridParameter("grid_axial",
+                "axial cells of the finite-difference grid (unset: from L/D and grid_theta, axial cells at most "
+                "3 times as long as circumferential ones and at least 24, a multiple of 8; docs/bearings.md)",
+                4, 1000);
+  s.boolean("tilt_coefficients", false, "also return the angular (journal tilt) coefficients");
+  registry.add<BearingImpedance>(
+      "reynolds_journal", "plain journal bearing by the finite-length Reynolds equation (slow: for tables and checks)",
+      std::move(s), makeReynoldsBearing);
+}
+
+}  // namespace
+
 void register_into(Registry& registry) {
-  {
-    ParamSchema s;
-    declareJournal(s);
-    s.path("table", "CSV table of dimensionless coefficients against S (docs/bearings.md); or use 'builtin'");
-    std::vector<std::string> names;
-    for (const auto& t : builtinTables()) names.push_back(t.first);
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    names.insert(names.begin(), "");
-    s.text("builtin", "", names, "a table shipped with the plugin: " + list);
-    s.boolean("check_ld", true, "require the table's L/D (metadata) to match length/diameter within 1 %");
-    s.boolean("tilt_coefficients", false, "also return the angular (journal tilt) coefficients of the table");
-    registry.add<BearingImpedance>(
-        "fluid_film_table",
-        "plain journal bearing from a dimensionless coefficient table vs Sommerfeld number (spline in ln S)",
-        std::move(s), [](const ParamSet& p) -> std::unique_ptr<BearingImpedance> {
-          const JournalData j = journalData(p, "fluid_film_table");
-          const bool file = p.has("table"), builtin = !p.text("builtin").empty();
-          if (file == builtin)
-            throw InputError("bearing 'fluid_film_table' needs exactly one of 'table' (a CSV file) or 'builtin'");
-          std::shared_ptr<FluidFilmTable> t;
-          if (file) {
-            t = std::make_shared<FluidFilmTable>(CsvTable::read(p.text("table")));
-          } else {
-            for (const auto& [name, text] : builtinTables())
-              if (name == p.text("builtin"))
-                t = std::make_shared<FluidFilmTable>(CsvTable::parse(text, "builtin:" + name));
-          }
-          const double ld = j.length / j.diameter;
-          if (p.boolean("check_ld") && std::isfinite(t->lengthOverDiameter()) &&
-              std::fabs(t->lengthOverDiameter() - ld) > 0.01 * ld) {
-            throw InputError("bearing 'fluid_film_table': table " + t->file() + " is for L/D = " +
-                             fmt(t->lengthOverDiameter()) + ", the bearing has L/D = " + fmt(ld) +
-                             " (set check_ld = false to use it anyway)");
-          }
-          return std::make_unique<FluidFilmBearing>(
-              j, [t](double S) { return t->at(S); }, "fluid_film_table " + t->file(), false,
-              p.boolean("tilt_coefficients"));
-        });
-  }
-  {
-    ParamSchema s;
-    declareJournal(s);
-    registry.add<BearingImpedance>(
-        "short_bearing", "plain 360 deg journal bearing, closed-form short-bearing (Ocvirk) coefficients",
-        std::move(s), [](const ParamSet& p) -> std::unique_ptr<BearingImpedance> {
-          const JournalData j = journalData(p, "short_bearing");
-          const double ld = j.length / j.diameter;
-          return std::make_unique<FluidFilmBearing>(
-              j, [ld](double S) { return shortBearing(shortBearingEccentricity(S, ld), ld); }, "short_bearing",
-              false);
-        });
-  }
-  {
-    ParamSchema s;
-    declareJournal(s);
-    s.real("groove_width_deg", 0.0, Quantity::Dimensionless,
-           "[deg] width of each of two axial grooves at +-90 deg from the load (0: 360 deg film)", 0.0, 89.0);
-    s.text("cavitation", "reynolds", {"reynolds", "half_sommerfeld", "none"},
-           "film-rupture condition: reynolds (Swift-Stieber), half_sommerfeld (Guembel), none");
-    // No default value: an unset grid is chosen from L/D (automaticGrid); the bearing's
-    // messages name the grid used.
-    auto gridParameter = [&s](const char* key, const char* description, long lo, long hi) {
-      ParamSpec spec;
-      spec.name = key;
-      spec.type = ParamType::Integer;
-      spec.min = double(lo);
-      spec.max = double(hi);
-      spec.description = description;
-      s.add(std::move(spec));
-    };
-    gridParameter("grid_theta",
-                  "circumferential cells of the finite-difference grid (unset: from L/D, max(240, 14 pi D/L) "
-                  "rounded up to a multiple of 8, at most 2000; docs/bearings.md)",
-                  12, 2000);
-    gridParameter("grid_axial",
-                  "axial cells of the finite-difference grid (unset: from L/D and grid_theta, axial cells at most "
-                  "3 times as long as circumferential ones and at least 24, a multiple of 8; docs/bearings.md)",
-                  4, 1000);
-    s.boolean("tilt_coefficients", false, "also return the angular (journal tilt) coefficients");
-    registry.add<BearingImpedance>(
-        "reynolds_journal",
-        "plain journal bearing by the finite-length Reynolds equation (slow: for tables and checks)",
-        std::move(s), [](const ParamSet& p) -> std::unique_ptr<BearingImpedance> {
-          const JournalData j = journalData(p, "reynolds_journal");
-          ReynoldsOptions o;
-          o.length_over_diameter = j.length / j.diameter;
-          o.groove_width = p.real("groove_width_deg") * 3.14159265358979323846 / 180.0;
-          o.cavitation = parseCavitation(p.text("cavitation"));
-          const ReynoldsGrid grid = automaticGrid(
-              o.length_over_diameter, p.has("grid_theta") ? int(p.integer("grid_theta")) : 0);
-          o.n_theta = grid.n_theta;
-          o.n_axial = p.has("grid_axial") ? int(p.integer("grid_axial")) : grid.n_axial;
-          auto solver = std::make_shared<ReynoldsSolver>(o);
-          return std::make_unique<FluidFilmBearing>(
-              j, [solver](double S) { return solver->atSommerfeld(S); },
-              "reynolds_journal (grid " + std::to_string(o.n_theta) + " x " + std::to_string(o.n_axial) + ")", true,
-              p.boolean("tilt_coefficients"));
-        });
-  }
+  registerTable(registry);
+  registerShortBearing(registry);
+  registerReynolds(registry);
 }
 
 }  // namespace whirl::plugins::fluid

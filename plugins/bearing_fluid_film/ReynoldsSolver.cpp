@@ -112,6 +112,98 @@ ReynoldsSolver::ReynoldsSolver(ReynoldsOptions o) : o_(o) {
     }
 }
 
+/// Face coefficients (H^3 at the faces over the squared cell width) of every unknown: E, W,
+/// N, S; and the right-hand side f.
+struct ReynoldsSolver::Faces {
+  std::vector<double> aE, aW, aN, aS;
+  Eigen::VectorXd f;
+};
+
+ReynoldsSolver::Faces ReynoldsSolver::faces(const Solution& s, const Eigen::Vector2d& deps) const {
+  const int n = int(node_of_.size());
+  const double it2 = 1.0 / (dt_ * dt_), iz2 = 1.0 / (dz_ * dz_);
+  const std::size_t nn = static_cast<std::size_t>(n);
+  Faces fc{std::vector<double>(nn), std::vector<double>(nn), std::vector<double>(nn), std::vector<double>(nn),
+           Eigen::VectorXd(n)};
+  for (int u = 0; u < n; ++u) {
+    const int node = node_of_[std::size_t(u)];
+    const int i = node % nt_, j = node / nt_;
+    const double th = i * dt_, z = -lambda_ + j * dz_;
+    const double hE = s.state.h(th + 0.5 * dt_, z), hW = s.state.h(th - 0.5 * dt_, z);
+    const double hN = s.state.h(th, z + 0.5 * dz_), hS = s.state.h(th, z - 0.5 * dz_);
+    fc.aE[std::size_t(u)] = hE * hE * hE * it2;
+    fc.aW[std::size_t(u)] = hW * hW * hW * it2;
+    fc.aN[std::size_t(u)] = hN * hN * hN * iz2;
+    fc.aS[std::size_t(u)] = hS * hS * hS * iz2;
+    const double hdot = -(deps.x() * std::cos(th) + deps.y() * std::sin(th));
+    fc.f(u) = -6.0 * (hE - hW) / dt_ - 12.0 * hdot;
+  }
+  return fc;
+}
+
+void ReynoldsSolver::neighbours(int u, int out[4]) const {
+  const int node = node_of_[std::size_t(u)];
+  const int i = node % nt_, j = node / nt_;
+  out[0] = unknown_[std::size_t((i + 1) % nt_ + nt_ * j)];
+  out[1] = unknown_[std::size_t((i + nt_ - 1) % nt_ + nt_ * j)];
+  out[2] = unknown_[std::size_t(i + nt_ * (j + 1))];
+  out[3] = unknown_[std::size_t(i + nt_ * (j - 1))];
+}
+
+double ReynoldsSolver::applyM(const Faces& fc, const Eigen::VectorXd& P, int u) const {
+  int nb[4];
+  neighbours(u, nb);
+  const double a[4] = {fc.aE[std::size_t(u)], fc.aW[std::size_t(u)], fc.aN[std::size_t(u)], fc.aS[std::size_t(u)]};
+  double y = 0.0;
+  for (int k = 0; k < 4; ++k) y += a[k] * (P(u) - (nb[k] >= 0 ? P(nb[k]) : 0.0));
+  return y;
+}
+
+void ReynoldsSolver::solveOnFreeSet(const Faces& fc, Solution& s) const {
+  const int n = int(node_of_.size());
+  s.local.assign(std::size_t(n), -1);
+  int m = 0;
+  for (int u = 0; u < n; ++u)
+    if (s.free[std::size_t(u)]) s.local[std::size_t(u)] = m++;
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(std::size_t(5 * m));
+  Eigen::VectorXd rhs(m);
+  for (int u = 0; u < n; ++u) {
+    const int r = s.local[std::size_t(u)];
+    if (r < 0) continue;
+    int nb[4];
+    neighbours(u, nb);
+    const double a[4] = {fc.aE[std::size_t(u)], fc.aW[std::size_t(u)], fc.aN[std::size_t(u)], fc.aS[std::size_t(u)]};
+    trip.emplace_back(r, r, a[0] + a[1] + a[2] + a[3]);
+    for (int k = 0; k < 4; ++k)
+      if (nb[k] >= 0 && s.local[std::size_t(nb[k])] >= 0) trip.emplace_back(r, s.local[std::size_t(nb[k])], -a[k]);
+    rhs(r) = fc.f(u);
+  }
+  SpMat M(m, m);
+  M.setFromTriplets(trip.begin(), trip.end());
+  s.factor = std::make_unique<Factor>(M);
+  if (s.factor->info() != Eigen::Success) throw NumericalError("Reynolds solver: factorisation failed");
+  const Eigen::VectorXd x = s.factor->solve(rhs);
+  s.P.setZero();
+  for (int u = 0; u < n; ++u)
+    if (s.local[std::size_t(u)] >= 0) s.P(u) = x(s.local[std::size_t(u)]);
+}
+
+bool ReynoldsSolver::updateActiveSet(const Faces& fc, Solution& s) const {
+  const int n = int(node_of_.size());
+  const double tol = 1e-13 * (s.P.cwiseAbs().maxCoeff() + 1e-300);
+  const double ftol = 1e-12 * (fc.f.cwiseAbs().maxCoeff() + 1e-300);
+  bool changed = false;
+  for (int u = 0; u < n; ++u) {
+    if (s.free[std::size_t(u)]) {
+      if (s.P(u) < -tol) s.free[std::size_t(u)] = 0, changed = true;
+    } else if (applyM(fc, s.P, u) - fc.f(u) < -ftol) {
+      s.free[std::size_t(u)] = 1, changed = true;
+    }
+  }
+  return changed;
+}
+
 ReynoldsSolver::Solution ReynoldsSolver::solve(const Eigen::Vector2d& eps, const Eigen::Vector2d& deps,
                                                const std::vector<char>* start) const {
   Solution s;
@@ -123,90 +215,20 @@ ReynoldsSolver::Solution ReynoldsSolver::solve(const Eigen::Vector2d& eps, const
     throw NumericalError(os.str());
   }
   const int n = int(node_of_.size());
-  const double it2 = 1.0 / (dt_ * dt_), iz2 = 1.0 / (dz_ * dz_);
-  // face coefficients of every unknown: E, W, N, S
-  const std::size_t nn = static_cast<std::size_t>(n);
-  std::vector<double> aE(nn), aW(nn), aN(nn), aS(nn);
-  Eigen::VectorXd f(n);
-  for (int u = 0; u < n; ++u) {
-    const int node = node_of_[std::size_t(u)];
-    const int i = node % nt_, j = node / nt_;
-    const double th = i * dt_, z = -lambda_ + j * dz_;
-    const double hE = s.state.h(th + 0.5 * dt_, z), hW = s.state.h(th - 0.5 * dt_, z);
-    const double hN = s.state.h(th, z + 0.5 * dz_), hS = s.state.h(th, z - 0.5 * dz_);
-    aE[std::size_t(u)] = hE * hE * hE * it2;
-    aW[std::size_t(u)] = hW * hW * hW * it2;
-    aN[std::size_t(u)] = hN * hN * hN * iz2;
-    aS[std::size_t(u)] = hS * hS * hS * iz2;
-    const double hdot = -(deps.x() * std::cos(th) + deps.y() * std::sin(th));
-    f(u) = -6.0 * (hE - hW) / dt_ - 12.0 * hdot;
-  }
-  auto neighbours = [&](int u, int out[4]) {
-    const int node = node_of_[std::size_t(u)];
-    const int i = node % nt_, j = node / nt_;
-    out[0] = unknown_[std::size_t((i + 1) % nt_ + nt_ * j)];
-    out[1] = unknown_[std::size_t((i + nt_ - 1) % nt_ + nt_ * j)];
-    out[2] = unknown_[std::size_t(i + nt_ * (j + 1))];
-    out[3] = unknown_[std::size_t(i + nt_ * (j - 1))];
-  };
-  auto applyM = [&](const Eigen::VectorXd& P, int u) {
-    int nb[4];
-    neighbours(u, nb);
-    const double a[4] = {aE[std::size_t(u)], aW[std::size_t(u)], aN[std::size_t(u)], aS[std::size_t(u)]};
-    double y = 0.0;
-    for (int k = 0; k < 4; ++k) y += a[k] * (P(u) - (nb[k] >= 0 ? P(nb[k]) : 0.0));
-    return y;
-  };
-
+  const Faces fc = faces(s, deps);
   s.free.assign(std::size_t(n), 1);
   if (o_.cavitation == Cavitation::Reynolds) {
     if (start && start->size() == std::size_t(n))
       s.free = *start;  // a nearby state's pressurised region: the same solution in fewer iterations
     else
-      for (int u = 0; u < n; ++u) s.free[std::size_t(u)] = f(u) >= 0.0;
+      for (int u = 0; u < n; ++u) s.free[std::size_t(u)] = fc.f(u) >= 0.0;
   }
   s.P = Eigen::VectorXd::Zero(n);
   for (int iter = 0; iter < 100; ++iter) {
     s.iterations = iter + 1;
-    s.local.assign(std::size_t(n), -1);
-    int m = 0;
-    for (int u = 0; u < n; ++u)
-      if (s.free[std::size_t(u)]) s.local[std::size_t(u)] = m++;
-    std::vector<Eigen::Triplet<double>> trip;
-    trip.reserve(std::size_t(5 * m));
-    Eigen::VectorXd rhs(m);
-    for (int u = 0; u < n; ++u) {
-      const int r = s.local[std::size_t(u)];
-      if (r < 0) continue;
-      int nb[4];
-      neighbours(u, nb);
-      const double a[4] = {aE[std::size_t(u)], aW[std::size_t(u)], aN[std::size_t(u)], aS[std::size_t(u)]};
-      trip.emplace_back(r, r, a[0] + a[1] + a[2] + a[3]);
-      for (int k = 0; k < 4; ++k)
-        if (nb[k] >= 0 && s.local[std::size_t(nb[k])] >= 0) trip.emplace_back(r, s.local[std::size_t(nb[k])], -a[k]);
-      rhs(r) = f(u);
-    }
-    SpMat M(m, m);
-    M.setFromTriplets(trip.begin(), trip.end());
-    s.factor = std::make_unique<Factor>(M);
-    if (s.factor->info() != Eigen::Success) throw NumericalError("Reynolds solver: factorisation failed");
-    const Eigen::VectorXd x = s.factor->solve(rhs);
-    s.P.setZero();
-    for (int u = 0; u < n; ++u)
-      if (s.local[std::size_t(u)] >= 0) s.P(u) = x(s.local[std::size_t(u)]);
+    solveOnFreeSet(fc, s);
     if (o_.cavitation != Cavitation::Reynolds) return s;
-    // primal-dual active-set update of the complementarity problem P >= 0, M P - f >= 0
-    const double tol = 1e-13 * (s.P.cwiseAbs().maxCoeff() + 1e-300);
-    const double ftol = 1e-12 * (f.cwiseAbs().maxCoeff() + 1e-300);
-    bool changed = false;
-    for (int u = 0; u < n; ++u) {
-      if (s.free[std::size_t(u)]) {
-        if (s.P(u) < -tol) s.free[std::size_t(u)] = 0, changed = true;
-      } else if (applyM(s.P, u) - f(u) < -ftol) {
-        s.free[std::size_t(u)] = 1, changed = true;
-      }
-    }
-    if (!changed) return s;
+    if (!updateActiveSet(fc, s)) return s;
   }
   throw NumericalError("Reynolds solver: the cavitation active set did not converge in 100 iterations");
 }
@@ -233,17 +255,9 @@ FilmLoad ReynoldsSolver::load(const Eigen::Vector2d& eps, const Eigen::Vector2d&
   return l;
 }
 
-FilmCharacteristics ReynoldsSolver::atEccentricity(double eps) const {
-  if (!(eps > 0.0 && eps < 1.0)) {
-    std::ostringstream os;
-    os << "Reynolds solver: eccentricity ratio " << eps << " is outside (0, 1)";
-    throw InputError(os.str());
-  }
-  // static equilibrium: rotate the journal until the film force points along -x. The
-  // misalignment d(psi) of the force is exactly linear for a 360 deg film on a continuous
-  // model; on the grid, d(psi) is bracketed and its root found by Brent's method.
-  Solution s;
-  FilmLoad l;
+double ReynoldsSolver::equilibriumAttitude(double eps, Solution& s, FilmLoad& l) const {
+  // the misalignment d(psi) of the force is exactly linear for a 360 deg film on a continuous
+  // model; on the grid, d(psi) is bracketed and its root found by Brent's method
   auto misalignment = [&](double psi) {
     s = solve(Eigen::Vector2d(eps * std::cos(psi), eps * std::sin(psi)), Eigen::Vector2d::Zero(),
               s.free.empty() ? nullptr : &s.free);
@@ -266,6 +280,59 @@ FilmCharacteristics ReynoldsSolver::atEccentricity(double eps) const {
   const double psi = ma == 0.0 ? a : brentRoot(misalignment, a, b, ma, mb, 1e-13).first;
   if (std::fabs(misalignment(psi)) > 1e-7)
     throw NumericalError("Reynolds solver: static equilibrium (attitude angle) did not converge");
+  return psi;
+}
+
+FilmLoad ReynoldsSolver::perturbationLoad(const Solution& s, const Eigen::VectorXd& rhs_full) const {
+  const int n = int(node_of_.size());
+  const bool clip = o_.cavitation == Cavitation::HalfSommerfeld;
+  Eigen::VectorXd rhs(s.factor->rows());
+  for (int u = 0; u < n; ++u)
+    if (s.local[std::size_t(u)] >= 0) rhs(s.local[std::size_t(u)]) = rhs_full(u);
+  const Eigen::VectorXd x = s.factor->solve(rhs);
+  Eigen::VectorXd dP = Eigen::VectorXd::Zero(n);
+  for (int u = 0; u < n; ++u) {
+    if (s.local[std::size_t(u)] < 0) continue;
+    if (clip && !(s.P(u) > 0.0)) continue;
+    dP(u) = x(s.local[std::size_t(u)]);
+  }
+  return integrate(dP);
+}
+
+void ReynoldsSolver::perturbationRhs(const Solution& s, int p, Eigen::VectorXd& rk, Eigen::VectorXd& rb) const {
+  const int n = int(node_of_.size());
+  const double it2 = 1.0 / (dt_ * dt_), iz2 = 1.0 / (dz_ * dz_);
+  for (int u = 0; u < n; ++u) {
+    const int node = node_of_[std::size_t(u)];
+    const int i = node % nt_, j = node / nt_;
+    const double th = i * dt_, z = -lambda_ + j * dz_;
+    int nb[4];
+    neighbours(u, nb);
+    const double fth[4] = {th + 0.5 * dt_, th - 0.5 * dt_, th, th};
+    const double fz[4] = {z, z, z + 0.5 * dz_, z - 0.5 * dz_};
+    const double scale[4] = {it2, it2, iz2, iz2};
+    double mp = 0.0;  // (dM/dp) P
+    for (int k = 0; k < 4; ++k) {
+      const double hf = s.state.h(fth[k], fz[k]);
+      const double da = 3.0 * hf * hf * dh(p, fth[k], fz[k]) * scale[k];
+      mp += da * (s.P(u) - (nb[k] >= 0 ? s.P(nb[k]) : 0.0));
+    }
+    const double df = -6.0 * (dh(p, th + 0.5 * dt_, z) - dh(p, th - 0.5 * dt_, z)) / dt_;
+    rk(u) = df - mp;
+    rb(u) = 12.0 * (-dh(p, th, z));  // f = -12 dH/dtau, dH/dtau = sum dh(p) * rate_p
+  }
+}
+
+FilmCharacteristics ReynoldsSolver::atEccentricity(double eps) const {
+  if (!(eps > 0.0 && eps < 1.0)) {
+    std::ostringstream os;
+    os << "Reynolds solver: eccentricity ratio " << eps << " is outside (0, 1)";
+    throw InputError(os.str());
+  }
+  // static equilibrium: rotate the journal until the film force points along -x
+  Solution s;
+  FilmLoad l;
+  const double psi = equilibriumAttitude(eps, s, l);
   const double W = l.force.norm();
   FilmCharacteristics out;
   out.eps = eps;
@@ -274,45 +341,11 @@ FilmCharacteristics ReynoldsSolver::atEccentricity(double eps) const {
 
   // perturbations on the equilibrium's pressurised region
   const int n = int(node_of_.size());
-  const double it2 = 1.0 / (dt_ * dt_), iz2 = 1.0 / (dz_ * dz_);
-  const bool clip = o_.cavitation == Cavitation::HalfSommerfeld;
-  auto response = [&](const Eigen::VectorXd& rhs_full) {
-    Eigen::VectorXd rhs(s.factor->rows());
-    for (int u = 0; u < n; ++u)
-      if (s.local[std::size_t(u)] >= 0) rhs(s.local[std::size_t(u)]) = rhs_full(u);
-    const Eigen::VectorXd x = s.factor->solve(rhs);
-    Eigen::VectorXd dP = Eigen::VectorXd::Zero(n);
-    for (int u = 0; u < n; ++u) {
-      if (s.local[std::size_t(u)] < 0) continue;
-      if (clip && !(s.P(u) > 0.0)) continue;
-      dP(u) = x(s.local[std::size_t(u)]);
-    }
-    return integrate(dP);
-  };
   Eigen::Matrix<double, 4, 4> dK, dB;  // rows: Fx, Fy, Mx, My; cols: ex, ey, tx, ty
   for (int p = 0; p < 4; ++p) {
     Eigen::VectorXd rk(n), rb(n);
-    for (int u = 0; u < n; ++u) {
-      const int node = node_of_[std::size_t(u)];
-      const int i = node % nt_, j = node / nt_;
-      const double th = i * dt_, z = -lambda_ + j * dz_;
-      const int nb[4] = {unknown_[std::size_t((i + 1) % nt_ + nt_ * j)],
-                         unknown_[std::size_t((i + nt_ - 1) % nt_ + nt_ * j)],
-                         unknown_[std::size_t(i + nt_ * (j + 1))], unknown_[std::size_t(i + nt_ * (j - 1))]};
-      const double fth[4] = {th + 0.5 * dt_, th - 0.5 * dt_, th, th};
-      const double fz[4] = {z, z, z + 0.5 * dz_, z - 0.5 * dz_};
-      const double scale[4] = {it2, it2, iz2, iz2};
-      double mp = 0.0;  // (dM/dp) P
-      for (int k = 0; k < 4; ++k) {
-        const double hf = s.state.h(fth[k], fz[k]);
-        const double da = 3.0 * hf * hf * dh(p, fth[k], fz[k]) * scale[k];
-        mp += da * (s.P(u) - (nb[k] >= 0 ? s.P(nb[k]) : 0.0));
-      }
-      const double df = -6.0 * (dh(p, th + 0.5 * dt_, z) - dh(p, th - 0.5 * dt_, z)) / dt_;
-      rk(u) = df - mp;
-      rb(u) = 12.0 * (-dh(p, th, z));  // f = -12 dH/dtau, dH/dtau = sum dh(p) * rate_p
-    }
-    const FilmLoad lk = response(rk), lb = response(rb);
+    perturbationRhs(s, p, rk, rb);
+    const FilmLoad lk = perturbationLoad(s, rk), lb = perturbationLoad(s, rb);
     dK.col(p) << lk.force, lk.moment;
     dB.col(p) << lb.force, lb.moment;
   }

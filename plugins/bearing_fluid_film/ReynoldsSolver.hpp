@@ -88,6 +88,29 @@ class ReynoldsSolver {
                  const std::vector<char>* start = nullptr) const;
   FilmLoad integrate(const Eigen::VectorXd& P) const;
 
+  // steps of solve()
+  struct Faces;
+  /// The face coefficients and right-hand side at the solution's journal state.
+  Faces faces(const Solution& s, const Eigen::Vector2d& deps) const;
+  /// The unknowns east, west, north and south of unknown u (-1: a Dirichlet node).
+  void neighbours(int u, int out[4]) const;
+  /// Row u of the full-film matrix times P.
+  double applyM(const Faces& fc, const Eigen::VectorXd& P, int u) const;
+  /// Factors the system on the solution's free set (s.local, s.factor) and solves it (s.P).
+  void solveOnFreeSet(const Faces& fc, Solution& s) const;
+  /// Primal-dual active-set update of the complementarity problem P >= 0, M P - f >= 0;
+  /// false if the free set stays as it is (s solves the problem).
+  bool updateActiveSet(const Faces& fc, Solution& s) const;
+
+  // steps of atEccentricity()
+  /// The attitude angle at which the film force points along -x; s and l are left at it.
+  double equilibriumAttitude(double eps, Solution& s, FilmLoad& l) const;
+  /// Right-hand sides of the stiffness (rk) and damping (rb) perturbation of parameter p
+  /// (0 ex, 1 ey, 2 tx, 3 ty) at the equilibrium s.
+  void perturbationRhs(const Solution& s, int p, Eigen::VectorXd& rk, Eigen::VectorXd& rb) const;
+  /// Film load of a perturbation right-hand side, solved on the equilibrium's pressurised region.
+  FilmLoad perturbationLoad(const Solution& s, const Eigen::VectorXd& rhs_full) const;
+
   ReynoldsOptions o_;
   int nt_, nz_;          // nodes: nt_ around (periodic), nz_ + 1 along
   double dt_, dz_, lambda_;

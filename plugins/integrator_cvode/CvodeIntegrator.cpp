@@ -112,16 +112,12 @@ void addStats(void* mem, Stats& s) {
   s.etf += v;
 }
 
-}  // namespace
-
-IntegrationReport CvodeIntegrator::integrate(const OdeSystem& system, double t0, const std::vector<double>& times,
-                                             Eigen::Ref<Eigen::VectorXd> y,
-                                             const std::function<void(double, const Eigen::VectorXd&)>& observe) const {
-  const int n = system.size();
+/// InputError unless the state has the system's n entries and is finite, and the output times
+/// are finite and increase from t0.
+void checkInputs(int n, double t0, const std::vector<double>& times, const Eigen::Ref<Eigen::VectorXd>& y) {
   if (n <= 0 || y.size() != n)
     throw InputError("cvode: the state has " + std::to_string(y.size()) + " entries, the system " + std::to_string(n));
   if (!y.allFinite()) throw InputError("cvode: the initial state is not finite");
-  if (times.empty()) return {};
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double prev = i == 0 ? t0 : times[i - 1];
     if (!std::isfinite(times[i]) || !(times[i] > prev)) {
@@ -131,83 +127,153 @@ IntegrationReport CvodeIntegrator::integrate(const OdeSystem& system, double t0,
       throw InputError(os.str());
     }
   }
-  const double t_last = times.back();
+}
+
+/// The system's breakpoints strictly between t0 and t_last, sorted, without repeats.
+std::vector<double> interiorBreakpoints(const OdeSystem& system, double t0, double t_last) {
   std::vector<double> bps;
   for (double b : system.breakpoints())
     if (b > t0 && b < t_last) bps.push_back(b);
   std::sort(bps.begin(), bps.end());
   bps.erase(std::unique(bps.begin(), bps.end()), bps.end());
+  return bps;
+}
 
-  Callback cb;
-  cb.system = &system;
-  cb.n = n;
+/// One CVODE instance and the SUNDIALS objects it uses (destroyed in reverse: mem, LS, A, y, ctx).
+struct Session {
+  Context ctx;
+  Vector y;
+  Matrix A;
+  Solver LS;
+  Memory mem;
+};
+
+/// A CVODE instance for `system` from (t0, y): the options' method, tolerances and step
+/// limits, the dense linear solver, and the system's Jacobian if it offers one and the options
+/// want it. The callbacks see `cb`.
+Session openSession(const OdeSystem& system, double t0, const Eigen::Ref<Eigen::VectorXd>& y, const CvodeOptions& opt,
+                    Callback& cb) {
+  const int n = cb.n;
+  Session s;
   SUNContext raw_ctx = nullptr;
   check(SUNContext_Create(nullptr, &raw_ctx), "SUNContext_Create");
-  Context ctx(raw_ctx);
-  Vector yv(checked(N_VNew_Serial(n, ctx.get()), "N_VNew_Serial"));
-  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(yv.get()), n) = y;
-  Matrix A(checked(SUNDenseMatrix(n, n, ctx.get()), "SUNDenseMatrix"));
-  Solver LS(checked(SUNLinSol_Dense(yv.get(), A.get(), ctx.get()), "SUNLinSol_Dense"));
-  Memory mem(checked(CVodeCreate(opt_.method == CvodeOptions::Method::Bdf ? CV_BDF : CV_ADAMS, ctx.get()), "CVodeCreate"));
-  void* m = mem.get();
+  s.ctx.reset(raw_ctx);
+  s.y.reset(checked(N_VNew_Serial(n, s.ctx.get()), "N_VNew_Serial"));
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(s.y.get()), n) = y;
+  s.A.reset(checked(SUNDenseMatrix(n, n, s.ctx.get()), "SUNDenseMatrix"));
+  s.LS.reset(checked(SUNLinSol_Dense(s.y.get(), s.A.get(), s.ctx.get()), "SUNLinSol_Dense"));
+  s.mem.reset(
+      checked(CVodeCreate(opt.method == CvodeOptions::Method::Bdf ? CV_BDF : CV_ADAMS, s.ctx.get()), "CVodeCreate"));
+  void* m = s.mem.get();
   check(CVodeSetErrHandlerFn(m, errorHandler, &cb), "CVodeSetErrHandlerFn");
-  check(CVodeInit(m, rhsTrampoline, t0, yv.get()), "CVodeInit");
+  check(CVodeInit(m, rhsTrampoline, t0, s.y.get()), "CVodeInit");
   check(CVodeSetUserData(m, &cb), "CVodeSetUserData");
-  check(CVodeSStolerances(m, opt_.rtol, opt_.atol), "CVodeSStolerances");
-  check(CVodeSetLinearSolver(m, LS.get(), A.get()), "CVodeSetLinearSolver");
+  check(CVodeSStolerances(m, opt.rtol, opt.atol), "CVodeSStolerances");
+  check(CVodeSetLinearSolver(m, s.LS.get(), s.A.get()), "CVodeSetLinearSolver");
   {
     // probe whether the system offers its Jacobian
     Eigen::MatrixXd J(n, n);
-    if (opt_.exact_jacobian && system.jacobian(t0, y, J)) check(CVodeSetJacFn(m, jacobianTrampoline), "CVodeSetJacFn");
+    if (opt.exact_jacobian && system.jacobian(t0, y, J)) check(CVodeSetJacFn(m, jacobianTrampoline), "CVodeSetJacFn");
   }
-  check(CVodeSetMaxNumSteps(m, opt_.max_steps), "CVodeSetMaxNumSteps");
-  if (opt_.max_order > 0) check(CVodeSetMaxOrd(m, opt_.max_order), "CVodeSetMaxOrd");
-  if (opt_.max_step > 0.0) check(CVodeSetMaxStep(m, opt_.max_step), "CVodeSetMaxStep");
-  if (opt_.initial_step > 0.0) check(CVodeSetInitStep(m, opt_.initial_step), "CVodeSetInitStep");
+  check(CVodeSetMaxNumSteps(m, opt.max_steps), "CVodeSetMaxNumSteps");
+  if (opt.max_order > 0) check(CVodeSetMaxOrd(m, opt.max_order), "CVodeSetMaxOrd");
+  if (opt.max_step > 0.0) check(CVodeSetMaxStep(m, opt.max_step), "CVodeSetMaxStep");
+  if (opt.initial_step > 0.0) check(CVodeSetInitStep(m, opt.initial_step), "CVodeSetInitStep");
+  return s;
+}
 
-  IntegrationReport report;
-  Stats stats;
-  Eigen::VectorXd out(n);
-  double t_now = t0;
-  std::size_t next_bp = 0;
-  auto pieceEnd = [&]() { return next_bp < bps.size() ? bps[next_bp] : t_last; };
-  auto advance = [&](double target) {
-    double tret = t_now;
-    const int flag = CVode(m, target, yv.get(), &tret, CV_NORMAL);
+/// Marches a CVODE instance through the output times. It never steps across a breakpoint:
+/// the stop time is the next one, where CVODE is re-initialised (a discontinuity demands it).
+class March {
+ public:
+  March(void* mem, N_Vector y, const Callback& cb, std::vector<double> breakpoints, double t0, double t_last)
+      : m_(mem), y_(y), cb_(cb), bps_(std::move(breakpoints)), t_last_(t_last), t_now_(t0) {
+    check(CVodeSetStopTime(m_, pieceEnd()), "CVodeSetStopTime");
+  }
+
+  /// Integrates to the output time tout, through (and restarting at) the breakpoints before
+  /// it; NumericalError if CVODE fails or returns elsewhere.
+  void to(double tout) {
+    while (next_bp_ < bps_.size() && tout > bps_[next_bp_]) restartAtNextBreakpoint();
+    // an output time within rounding of a breakpoint just reached is that point
+    const double eps = 1e-13 * std::max(1.0, std::fabs(tout));
+    if (tout - t_now_ > eps) advance(tout);
+    if (std::fabs(t_now_ - tout) > std::max(eps, 1e-12 * std::max(1.0, std::fabs(tout)))) {
+      std::ostringstream os;
+      os.precision(15);
+      os << "cvode: returned at t = " << t_now_ << " s instead of the output time " << tout << " s";
+      throw NumericalError(os.str());
+    }
+  }
+
+  /// The counters so far (with the pieces closed at breakpoints) and the restarts.
+  Stats& stats() { return stats_; }
+  long restarts() const { return restarts_; }
+
+ private:
+  double pieceEnd() const { return next_bp_ < bps_.size() ? bps_[next_bp_] : t_last_; }
+
+  /// One CVODE call toward target (it stops at the stop time at the latest).
+  void advance(double target) {
+    double tret = t_now_;
+    const int flag = CVode(m_, target, y_, &tret, CV_NORMAL);
     if (flag < 0) {
       std::ostringstream os;
       os.precision(12);
       os << "cvode: integration failed at t = " << tret << " s while advancing to " << target << " s (flag " << flag
-         << "): " << (cb.failure.empty() ? std::string("no message") : cb.failure);
+         << "): " << (cb_.failure.empty() ? std::string("no message") : cb_.failure);
       throw NumericalError(os.str());
     }
-    t_now = tret;
-  };
-  check(CVodeSetStopTime(m, pieceEnd()), "CVodeSetStopTime");
+    t_now_ = tret;
+  }
+
+  /// Integrates to the next breakpoint and re-initialises there, with the following stop time.
+  void restartAtNextBreakpoint() {
+    const double bp = bps_[next_bp_];
+    if (t_now_ < bp) advance(bp);
+    addStats(m_, stats_);
+    check(CVodeReInit(m_, bp, y_), "CVodeReInit");
+    ++restarts_;
+    ++next_bp_;
+    check(CVodeSetStopTime(m_, pieceEnd()), "CVodeSetStopTime");
+  }
+
+  void* m_;
+  N_Vector y_;
+  const Callback& cb_;
+  std::vector<double> bps_;
+  double t_last_, t_now_;
+  std::size_t next_bp_ = 0;
+  Stats stats_;
+  long restarts_ = 0;
+};
+
+}  // namespace
+
+IntegrationReport CvodeIntegrator::integrate(const OdeSystem& system, double t0, const std::vector<double>& times,
+                                             Eigen::Ref<Eigen::VectorXd> y,
+                                             const std::function<void(double, const Eigen::VectorXd&)>& observe) const {
+  const int n = system.size();
+  checkInputs(n, t0, times, y);
+  if (times.empty()) return {};
+  std::vector<double> bps = interiorBreakpoints(system, t0, times.back());
+
+  Callback cb;
+  cb.system = &system;
+  cb.n = n;
+  const Session s = openSession(system, t0, y, opt_, cb);
+  IntegrationReport report;
+  Eigen::VectorXd out(n);
+  March march(s.mem.get(), s.y.get(), cb, std::move(bps), t0, times.back());
   for (double tout : times) {
-    while (next_bp < bps.size() && tout > bps[next_bp]) {
-      const double bp = bps[next_bp];
-      if (t_now < bp) advance(bp);
-      addStats(m, stats);
-      check(CVodeReInit(m, bp, yv.get()), "CVodeReInit");
-      ++report.restarts;
-      ++next_bp;
-      check(CVodeSetStopTime(m, pieceEnd()), "CVodeSetStopTime");
-    }
-    // an output time within rounding of a breakpoint just reached is that point
-    const double eps = 1e-13 * std::max(1.0, std::fabs(tout));
-    if (tout - t_now > eps) advance(tout);
-    if (std::fabs(t_now - tout) > std::max(eps, 1e-12 * std::max(1.0, std::fabs(tout)))) {
-      std::ostringstream os;
-      os.precision(15);
-      os << "cvode: returned at t = " << t_now << " s instead of the output time " << tout << " s";
-      throw NumericalError(os.str());
-    }
-    out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(yv.get()), n);
+    march.to(tout);
+    out = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y.get()), n);
     observe(tout, out);
   }
-  addStats(m, stats);
-  y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(yv.get()), n);
+  Stats& stats = march.stats();
+  addStats(s.mem.get(), stats);
+  y = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(s.y.get()), n);
+  report.restarts = march.restarts();
   report.steps = stats.steps;
   report.rhs_evaluations = stats.rhs;
   report.jacobian_evaluations = stats.jac;

@@ -63,12 +63,15 @@ CoefficientTable::CoefficientTable(const CsvTable& csv, Outside outside,
   const int speed_col = csv.find("speed");
   if (speed_col < 0) throw InputError(csv.file() + ": the table needs a 'speed' column (rpm or rad/s)");
   const int freq_col = csv.find("frequency");
-  const std::vector<double> speed = csv.si(speed_col, Quantity::Speed);
-  const std::size_t n = csv.rowCount();
+  const std::vector<std::size_t> first_of_speed = readSpeeds(csv, speed_col, freq_col);
+  if (freq_col >= 0) readFrequencies(csv, freq_col, first_of_speed);
+  readCoefficients(csv, speed_col, freq_col, allowed);
+}
 
-  // rows -> grid
+std::vector<std::size_t> CoefficientTable::readSpeeds(const CsvTable& csv, int speed_col, int freq_col) {
+  const std::vector<double> speed = csv.si(speed_col, Quantity::Speed);
   std::vector<std::size_t> first_of_speed;  // row index where each speed starts
-  for (std::size_t r = 0; r < n; ++r) {
+  for (std::size_t r = 0; r < csv.rowCount(); ++r) {
     if (r == 0 || speed[r] != speed[r - 1]) {
       if (r > 0 && !(speed[r] > speed[r - 1]))
         throw InputError(csv.where(r) + ": speeds must be sorted in increasing order (" +
@@ -83,33 +86,39 @@ CoefficientTable::CoefficientTable(const CsvTable& csv, Outside outside,
   if (spin_.size() < 2)
     throw InputError(csv.file() + ": the table needs at least 2 speeds for spline interpolation (has " +
                      std::to_string(spin_.size()) + ")");
-  if (freq_col >= 0) {
-    const std::vector<double> freq = csv.si(freq_col, Quantity::Frequency);
-    const std::size_t per = n / spin_.size();
-    if (per * spin_.size() != n || per < 2)
-      throw InputError(csv.file() + ": a speed-frequency table must be a full grid with the same >= 2 "
-                       "frequencies at every speed (" + std::to_string(n) + " rows, " +
-                       std::to_string(spin_.size()) + " speeds)");
-    for (std::size_t i = 0; i < spin_.size(); ++i) {
-      if (first_of_speed[i] != i * per)
-        throw InputError(csv.where(first_of_speed[i]) + ": every speed needs " + std::to_string(per) +
-                         " frequency rows");
-      for (std::size_t j = 0; j < per; ++j) {
-        const std::size_t r = i * per + j;
-        if (i == 0) {
-          if (j > 0 && !(freq[r] > freq[r - 1]))
-            throw InputError(csv.where(r) + ": frequencies must be sorted in increasing order within a speed");
-          nu_.push_back(freq[r]);
-        } else if (freq[r] != nu_[j]) {
-          throw InputError(csv.where(r) + ": frequency " + fmt(csv.values(freq_col)[r]) +
-                           " differs from the first speed's grid (" +
-                           fmt(csv.values(freq_col)[j]) + "); the table must be a full grid");
-        }
+  return first_of_speed;
+}
+
+void CoefficientTable::readFrequencies(const CsvTable& csv, int freq_col,
+                                       const std::vector<std::size_t>& first_of_speed) {
+  const std::size_t n = csv.rowCount();
+  const std::vector<double> freq = csv.si(freq_col, Quantity::Frequency);
+  const std::size_t per = n / spin_.size();
+  if (per * spin_.size() != n || per < 2)
+    throw InputError(csv.file() + ": a speed-frequency table must be a full grid with the same >= 2 "
+                     "frequencies at every speed (" + std::to_string(n) + " rows, " +
+                     std::to_string(spin_.size()) + " speeds)");
+  for (std::size_t i = 0; i < spin_.size(); ++i) {
+    if (first_of_speed[i] != i * per)
+      throw InputError(csv.where(first_of_speed[i]) + ": every speed needs " + std::to_string(per) +
+                       " frequency rows");
+    for (std::size_t j = 0; j < per; ++j) {
+      const std::size_t r = i * per + j;
+      if (i == 0) {
+        if (j > 0 && !(freq[r] > freq[r - 1]))
+          throw InputError(csv.where(r) + ": frequencies must be sorted in increasing order within a speed");
+        nu_.push_back(freq[r]);
+      } else if (freq[r] != nu_[j]) {
+        throw InputError(csv.where(r) + ": frequency " + fmt(csv.values(freq_col)[r]) +
+                         " differs from the first speed's grid (" +
+                         fmt(csv.values(freq_col)[j]) + "); the table must be a full grid");
       }
     }
   }
+}
 
-  // coefficient columns
+void CoefficientTable::readCoefficients(const CsvTable& csv, int speed_col, int freq_col,
+                                        const std::vector<std::string>& allowed) {
   std::array<int, 4> block_kind = {0, 0, 0, 0};  // 1 full names, 2 shorthand
   std::array<bool, 16> seen{};
   for (std::size_t c = 0; c < csv.columns().size(); ++c) {
@@ -138,19 +147,23 @@ CoefficientTable::CoefficientTable(const CsvTable& csv, Outside outside,
     for (int s : slots) {
       seen[std::size_t(s)] = true;
       slots_.push_back(s);
-      std::vector<NaturalSpline> per_slot;
-      if (nu_.empty()) {
-        per_slot.emplace_back(spin_, v);
-      } else {
-        for (std::size_t i = 0; i < spin_.size(); ++i) {
-          std::vector<double> row(v.begin() + long(i * nu_.size()), v.begin() + long((i + 1) * nu_.size()));
-          per_slot.emplace_back(nu_, row);
-        }
-      }
-      splines_.push_back(std::move(per_slot));
+      splines_.push_back(slotSplines(v));
     }
   }
   if (slots_.empty()) throw InputError(csv.file() + ": the table has no coefficient column");
+}
+
+std::vector<NaturalSpline> CoefficientTable::slotSplines(const std::vector<double>& v) const {
+  std::vector<NaturalSpline> per_slot;
+  if (nu_.empty()) {
+    per_slot.emplace_back(spin_, v);
+  } else {
+    for (std::size_t i = 0; i < spin_.size(); ++i) {
+      std::vector<double> row(v.begin() + long(i * nu_.size()), v.begin() + long((i + 1) * nu_.size()));
+      per_slot.emplace_back(nu_, row);
+    }
+  }
+  return per_slot;
 }
 
 double CoefficientTable::clamp(double v, const std::vector<double>& grid, const char* what,

@@ -56,6 +56,15 @@ class CoefficientTable {
  private:
   double clamp(double v, const std::vector<double>& grid, const char* what, const char* unit,
                double to_unit) const;
+  // construction steps, in this order
+  /// Reads the speeds (spin_), checks their order; returns the row where each speed starts.
+  std::vector<std::size_t> readSpeeds(const CsvTable& csv, int speed_col, int freq_col);
+  /// Reads the frequency grid (nu_) and checks that every speed has the same one.
+  void readFrequencies(const CsvTable& csv, int freq_col, const std::vector<std::size_t>& first_of_speed);
+  /// Reads the coefficient columns into slots_ and splines_, checking their names.
+  void readCoefficients(const CsvTable& csv, int speed_col, int freq_col, const std::vector<std::string>& allowed);
+  /// The splines of one slot's column v: against speed, or per speed against frequency.
+  std::vector<NaturalSpline> slotSplines(const std::vector<double>& v) const;
 
   std::string file_;
   Outside outside_;

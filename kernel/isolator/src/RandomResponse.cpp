@@ -69,14 +69,8 @@ void gaussKronrod(Integrand& F, Piece& p, Eigen::VectorXd& fa, Eigen::VectorXd& 
   p.error = (h * (k - g)).cwiseAbs();
 }
 
-}  // namespace
-
-RandomResult randomResponse(const SixDofSystem& system, Axis axis, const BasePsd& psd, const RandomOptions& opt) {
-  if (!(opt.relative_tolerance > 0.0)) throw InputError("random: the relative tolerance must be positive");
-  Integrand F(system, axis, psd);
-  const int nc = F.channels();
-  const DampedModes& dm = system.dampedModes();
-
+/// NumericalError if an undamped mode lies inside the PSD band (its response is infinite).
+void rejectUndampedInBand(const DampedModes& dm, const BasePsd& psd) {
   for (int k = 0; k < dm.count; ++k) {
     if (dm.lambda[k].real() == 0.0 && dm.frequencyHz(k) >= psd.fmin() && dm.frequencyHz(k) <= psd.fmax()) {
       std::ostringstream os;
@@ -85,7 +79,11 @@ RandomResult randomResponse(const SixDofSystem& system, Axis axis, const BasePsd
       throw NumericalError(os.str());
     }
   }
-  // split points: table breakpoints, natural frequencies and half-power points
+}
+
+/// The band split into pieces (not yet integrated) at every table breakpoint and at every
+/// natural frequency and half-power point inside it.
+std::vector<Piece> initialPieces(const DampedModes& dm, const BasePsd& psd) {
   std::vector<double> marks;
   for (int k = 0; k < dm.count; ++k) {
     const double fn = dm.frequencyHz(k), z = dm.dampingRatio(k);
@@ -105,79 +103,114 @@ RandomResult randomResponse(const SixDofSystem& system, Axis axis, const BasePsd
     u.push_back(std::log(f[s + 1]));
     for (std::size_t i = 0; i + 1 < u.size(); ++i) pieces.push_back(Piece{u[i], u[i + 1], s, {}, {}});
   }
-  Eigen::VectorXd fa(nc), fb(nc);
-  Eigen::VectorXd total = Eigen::VectorXd::Zero(nc), err = Eigen::VectorXd::Zero(nc);
-  for (auto& p : pieces) {
-    gaussKronrod(F, p, fa, fb);
-    total += p.value;
-    err += p.error;
+  return pieces;
+}
+
+/// The running sums over the pieces, per channel: mean square and its error estimate.
+struct Sums {
+  Eigen::VectorXd total, err;
+};
+
+/// The sums of the pieces' values and error estimates, added in piece order.
+void sumPieces(const std::vector<Piece>& pieces, Sums& s) {
+  s.total.setZero();
+  s.err.setZero();
+  for (const auto& p : pieces) {
+    s.total += p.value;
+    s.err += p.error;
   }
-  // allowed absolute error per channel: relative to its own mean square, floored relative to the
-  // largest channel of the same kind (channels that are zero by symmetry carry only rounding)
+}
+
+/// Allowed absolute error per channel: relative to its own mean square, floored relative to
+/// the largest channel of the same kind (channels that are zero by symmetry carry only rounding).
+Eigen::VectorXd allowedError(const std::vector<Channel>& ch, const Eigen::VectorXd& total, double relative) {
+  const int nc = int(total.size());
+  Eigen::VectorXd a(nc);
+  for (int c = 0; c < nc; ++c) {
+    double kind_max = 0.0;
+    for (int d = 0; d < nc; ++d)
+      if (ch[std::size_t(d)].quantity == ch[std::size_t(c)].quantity) kind_max = std::max(kind_max, total[d]);
+    a[c] = relative * std::max(total[c], 1e-12 * kind_max) + 1e-300;
+  }
+  return a;
+}
+
+/// The piece with the largest error estimate relative to the allowed error (the first of equals).
+std::size_t worstPiece(const std::vector<Piece>& pieces, const Eigen::VectorXd& tol) {
+  std::size_t worst = 0;
+  double wv = -1.0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const double v = (pieces[i].error.array() / tol.array()).maxCoeff();
+    if (v > wv) {
+      wv = v;
+      worst = i;
+    }
+  }
+  return worst;
+}
+
+/// Bisects piece `worst` (integrating both halves) and updates the running sums.
+void bisect(Integrand& F, std::vector<Piece>& pieces, std::size_t worst, Sums& s, Eigen::VectorXd& fa,
+            Eigen::VectorXd& fb) {
+  Piece left = pieces[worst];
+  Piece right = pieces[worst];
+  const double mid = 0.5 * (left.u0 + left.u1);
+  left.u1 = mid;
+  right.u0 = mid;
+  s.total -= pieces[worst].value;
+  s.err -= pieces[worst].error;
+  gaussKronrod(F, left, fa, fb);
+  gaussKronrod(F, right, fa, fb);
+  s.total += left.value + right.value;
+  s.err += left.error + right.error;
+  pieces[worst] = std::move(left);
+  pieces.push_back(std::move(right));
+}
+
+/// NumericalError if the sums are no longer finite or the interval budget is spent.
+void checkRefinable(const Sums& s, const Eigen::VectorXd& tol, std::size_t pieces, const RandomOptions& opt) {
+  if (!s.total.allFinite() || !s.err.allFinite())
+    throw NumericalError("random: the response is infinite (an undamped mode inside the PSD band); give damping");
+  if (int(pieces) >= opt.max_intervals) {
+    std::ostringstream os;
+    os << "random: the integration did not reach the relative tolerance " << opt.relative_tolerance << " with "
+       << opt.max_intervals << " intervals (largest relative error estimate "
+       << (s.err.array() / tol.array()).maxCoeff() * opt.relative_tolerance << ")";
+    throw NumericalError(os.str());
+  }
+}
+
+}  // namespace
+
+RandomResult randomResponse(const SixDofSystem& system, Axis axis, const BasePsd& psd, const RandomOptions& opt) {
+  if (!(opt.relative_tolerance > 0.0)) throw InputError("random: the relative tolerance must be positive");
+  Integrand F(system, axis, psd);
+  const int nc = F.channels();
+  rejectUndampedInBand(system.dampedModes(), psd);
+  std::vector<Piece> pieces = initialPieces(system.dampedModes(), psd);
+  Eigen::VectorXd fa(nc), fb(nc);
+  for (auto& p : pieces) gaussKronrod(F, p, fa, fb);
+  Sums s{Eigen::VectorXd(nc), Eigen::VectorXd(nc)};
+  sumPieces(pieces, s);
+  // globally adaptive: bisect the worst piece until every channel meets its allowed error
   const auto& ch = system.channels().channels;
-  auto allowed = [&]() {
-    Eigen::VectorXd a(nc);
-    for (int c = 0; c < nc; ++c) {
-      double kind_max = 0.0;
-      for (int d = 0; d < nc; ++d)
-        if (ch[std::size_t(d)].quantity == ch[std::size_t(c)].quantity) kind_max = std::max(kind_max, total[d]);
-      a[c] = opt.relative_tolerance * std::max(total[c], 1e-12 * kind_max) + 1e-300;
-    }
-    return a;
-  };
-  Eigen::VectorXd tol = allowed();
-  while (((err.array() - tol.array()) > 0.0).any()) {
-    if (!total.allFinite() || !err.allFinite())
-      throw NumericalError("random: the response is infinite (an undamped mode inside the PSD band); give damping");
-    if (int(pieces.size()) >= opt.max_intervals) {
-      std::ostringstream os;
-      os << "random: the integration did not reach the relative tolerance " << opt.relative_tolerance << " with "
-         << opt.max_intervals << " intervals (largest relative error estimate "
-         << (err.array() / tol.array()).maxCoeff() * opt.relative_tolerance << ")";
-      throw NumericalError(os.str());
-    }
-    std::size_t worst = 0;
-    double wv = -1.0;
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      const double v = (pieces[i].error.array() / tol.array()).maxCoeff();
-      if (v > wv) {
-        wv = v;
-        worst = i;
-      }
-    }
-    Piece left = pieces[worst];
-    Piece right = pieces[worst];
-    const double mid = 0.5 * (left.u0 + left.u1);
-    left.u1 = mid;
-    right.u0 = mid;
-    total -= pieces[worst].value;
-    err -= pieces[worst].error;
-    gaussKronrod(F, left, fa, fb);
-    gaussKronrod(F, right, fa, fb);
-    total += left.value + right.value;
-    err += left.error + right.error;
-    pieces[worst] = std::move(left);
-    pieces.push_back(std::move(right));
-    // recompute sums now and then to avoid drift from the running updates
-    if (pieces.size() % 64 == 0) {
-      total.setZero();
-      err.setZero();
-      for (const auto& p : pieces) {
-        total += p.value;
-        err += p.error;
-      }
-    }
-    tol = allowed();
+  Eigen::VectorXd tol = allowedError(ch, s.total, opt.relative_tolerance);
+  while (((s.err.array() - tol.array()) > 0.0).any()) {
+    checkRefinable(s, tol, pieces.size(), opt);
+    bisect(F, pieces, worstPiece(pieces, tol), s, fa, fb);
+    if (pieces.size() % 64 == 0) sumPieces(pieces, s);  // now and then: no drift from the running updates
+    tol = allowedError(ch, s.total, opt.relative_tolerance);
   }
   RandomResult r;
   r.axis = axis;
   r.input_rms = std::sqrt(psd.meanSquare());
-  r.rms = total.cwiseMax(0.0).cwiseSqrt();
+  r.rms = s.total.cwiseMax(0.0).cwiseSqrt();
   r.intervals = int(pieces.size());
   r.evaluations = F.evaluations;
   double worst_rel = 0.0;
   for (int c = 0; c < nc; ++c)
-    if (total[c] > 0.0) worst_rel = std::max(worst_rel, err[c] / std::max(total[c], tol[c] / opt.relative_tolerance));
+    if (s.total[c] > 0.0)
+      worst_rel = std::max(worst_rel, s.err[c] / std::max(s.total[c], tol[c] / opt.relative_tolerance));
   r.error_estimate = worst_rel;
   return r;
 }

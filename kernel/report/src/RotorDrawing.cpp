@@ -25,57 +25,64 @@ std::string escapeXml(const std::string& s) {
   return o;
 }
 
-std::string rotorSvg(const RotorModel& m, const Units& u) {
-  const auto z = m.stationPositions();
-  const double length = std::max(z.back(), 1e-12);
-  double dmax = 0.0;
-  for (const auto& s : m.segments) dmax = std::max({dmax, s.outer_diameter, s.mass_outer_diameter});
-  if (dmax <= 0.0) dmax = length / 20.0;
-  const double W = 960, left = 50, right = 40, width = W - left - right, axis = 130;
-  const double sx = width / length, sy = 70.0 / dmax;  // diameters exaggerated (sy >= sx) for legibility
-  auto X = [&](double zz) { return left + zz * sx; };
-  std::ostringstream o;
-  o.precision(5);
-  o << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " << W << " 300' width='100%' role='img' "
-    << "aria-label='rotor drawing' font-family='sans-serif' font-size='11'>\n"
-    << "<line x1='" << left - 20 << "' y1='" << axis << "' x2='" << W - 10 << "' y2='" << axis
-    << "' stroke='#888' stroke-dasharray='8 3 2 3'/>\n";
+namespace {
+
+/// The drawing's frame: model length to x, diameters to height (exaggerated, sy >= sx, for
+/// legibility), around the axis line at y = axis.
+struct Frame {
+  double left, sx, sy, axis;
+  double X(double z) const { return left + z * sx; }
+};
+
+/// Each segment: its outline (with its title), the mass diameter if larger, the bore.
+void drawSegments(const RotorModel& m, const Units& u, const std::vector<double>& z, const Frame& f,
+                  std::ostream& o) {
   for (std::size_t k = 0; k < m.segments.size(); ++k) {
     const Segment& s = m.segments[k];
-    const double h = std::max(s.outer_diameter * sy, 1.5), hi = s.inner_diameter * sy;
-    const double hm = s.mass_outer_diameter * sy;
-    o << "<rect x='" << X(z[k]) << "' y='" << axis - h / 2 << "' width='" << s.length * sx << "' height='" << h
+    const double h = std::max(s.outer_diameter * f.sy, 1.5), hi = s.inner_diameter * f.sy;
+    const double hm = s.mass_outer_diameter * f.sy;
+    o << "<rect x='" << f.X(z[k]) << "' y='" << f.axis - h / 2 << "' width='" << s.length * f.sx << "' height='" << h
       << "' fill='#9ecae1' stroke='#3182bd' stroke-width='1'><title>segment " << k + 1 << ": length "
       << u.fromSI(Quantity::Length, s.length) << " " << u.label(Quantity::Length) << ", D "
       << u.fromSI(Quantity::Length, s.outer_diameter) << " " << u.label(Quantity::Length) << "</title></rect>\n";
     if (hm > h + 0.5)
-      o << "<rect x='" << X(z[k]) << "' y='" << axis - hm / 2 << "' width='" << s.length * sx << "' height='" << hm
-        << "' fill='none' stroke='#3182bd' stroke-dasharray='3 2'/>\n";
+      o << "<rect x='" << f.X(z[k]) << "' y='" << f.axis - hm / 2 << "' width='" << s.length * f.sx << "' height='"
+        << hm << "' fill='none' stroke='#3182bd' stroke-dasharray='3 2'/>\n";
     if (hi > 0.5)
-      o << "<rect x='" << X(z[k]) << "' y='" << axis - hi / 2 << "' width='" << s.length * sx << "' height='" << hi
-        << "' fill='#ffffff' stroke='#6baed6' stroke-width='0.6'/>\n";
+      o << "<rect x='" << f.X(z[k]) << "' y='" << f.axis - hi / 2 << "' width='" << s.length * f.sx << "' height='"
+        << hi << "' fill='#ffffff' stroke='#6baed6' stroke-width='0.6'/>\n";
   }
-  // half height of the shaft drawing at a station (the larger of the adjoining segments)
-  auto halfAt = [&](int st) {
-    double h = 0.0;
-    for (int k : {st - 1, st})
-      if (k >= 0 && k < int(m.segments.size()))
-        h = std::max({h, m.segments[std::size_t(k)].outer_diameter, m.segments[std::size_t(k)].mass_outer_diameter});
-    return std::max(h * sy / 2, 1.0);
-  };
+}
+
+/// Each rigid body: a bar at its CG, its height growing with its mass, and its name.
+void drawBodies(const RotorModel& m, const Units& u, const std::vector<double>& z, const Frame& f, std::ostream& o) {
   double mass_max = 0.0;
   for (const auto& b : m.bodies) mass_max = std::max(mass_max, b.mass);
   for (const auto& b : m.bodies) {
     const double h = 90.0 + 60.0 * (mass_max > 0 ? b.mass / mass_max : 0.0), w = 10.0;
-    const double x = X(z[std::size_t(b.station)]) + b.cg_offset * sx;
-    o << "<rect x='" << x - w / 2 << "' y='" << axis - h / 2 << "' width='" << w << "' height='" << h
+    const double x = f.X(z[std::size_t(b.station)]) + b.cg_offset * f.sx;
+    o << "<rect x='" << x - w / 2 << "' y='" << f.axis - h / 2 << "' width='" << w << "' height='" << h
       << "' fill='#636363' stroke='#252525'><title>" << escapeXml(b.name) << ": mass "
       << u.fromSI(Quantity::Mass, b.mass) << " " << u.label(Quantity::Mass) << "</title></rect>\n"
-      << "<text x='" << x << "' y='" << axis - h / 2 - 6 << "' text-anchor='middle'>" << escapeXml(b.name)
+      << "<text x='" << x << "' y='" << f.axis - h / 2 - 6 << "' text-anchor='middle'>" << escapeXml(b.name)
       << "</text>\n";
   }
+}
+
+/// Half the height of the shaft drawing at a station (the larger of the adjoining segments).
+double halfHeightAt(const RotorModel& m, const Frame& f, int st) {
+  double h = 0.0;
+  for (int k : {st - 1, st})
+    if (k >= 0 && k < int(m.segments.size()))
+      h = std::max({h, m.segments[std::size_t(k)].outer_diameter, m.segments[std::size_t(k)].mass_outer_diameter});
+  return std::max(h * f.sy / 2, 1.0);
+}
+
+/// Each bearing (a triangle under the shaft, named with its model) and each deflection
+/// constraint (a grey triangle on hatched ground).
+void drawSupports(const RotorModel& m, const std::vector<double>& z, const Frame& f, std::ostream& o) {
   for (const auto& b : m.bearings) {
-    const double top = axis + halfAt(b.station) + 1, x = X(z[std::size_t(b.station)]), y = top + 30;
+    const double top = f.axis + halfHeightAt(m, f, b.station) + 1, x = f.X(z[std::size_t(b.station)]), y = top + 30;
     o << "<path d='M" << x << "," << top << " L" << x - 12 << "," << y << " L" << x + 12 << "," << y
       << " Z' fill='#fdae6b' stroke='#e6550d' stroke-width='1.5'><title>bearing " << escapeXml(b.name) << ": "
       << escapeXml(b.model) << "</title></path>\n"
@@ -86,7 +93,7 @@ std::string rotorSvg(const RotorModel& m, const Units& u) {
   }
   for (const auto& k : m.constraints) {
     if (!k.deflection) continue;
-    const double top = axis + halfAt(k.station) + 1, x = X(z[std::size_t(k.station)]), y = top + 30;
+    const double top = f.axis + halfHeightAt(m, f, k.station) + 1, x = f.X(z[std::size_t(k.station)]), y = top + 30;
     o << "<path d='M" << x << "," << top << " L" << x - 12 << "," << y << " L" << x + 12 << "," << y
       << " Z' fill='#d9d9d9' stroke='#525252' stroke-width='1.5'><title>rigid support at station " << k.station + 1
       << (k.slope ? " (clamped)" : "") << "</title></path>\n";
@@ -94,17 +101,43 @@ std::string rotorSvg(const RotorModel& m, const Units& u) {
       o << "<line x1='" << x + h << "' y1='" << y + 10 << "' x2='" << x + h + 6 << "' y2='" << y
         << "' stroke='#525252'/>\n";
   }
+}
+
+/// A tick at every station, numbered (at most about 40 numbers, always the last).
+void drawStations(const std::vector<double>& z, const Frame& f, std::ostream& o) {
   for (std::size_t k = 0; k < z.size(); ++k) {
     const bool label = z.size() <= 40 || k % std::size_t(std::ceil(double(z.size()) / 40.0)) == 0 || k + 1 == z.size();
-    o << "<line x1='" << X(z[k]) << "' y1='" << axis + 100 << "' x2='" << X(z[k]) << "' y2='" << axis + 107
+    o << "<line x1='" << f.X(z[k]) << "' y1='" << f.axis + 100 << "' x2='" << f.X(z[k]) << "' y2='" << f.axis + 107
       << "' stroke='#555'/>\n";
     if (label)
-      o << "<text x='" << X(z[k]) << "' y='" << axis + 119 << "' text-anchor='middle' fill='#555' font-size='9'>"
+      o << "<text x='" << f.X(z[k]) << "' y='" << f.axis + 119 << "' text-anchor='middle' fill='#555' font-size='9'>"
         << k + 1 << "</text>\n";
   }
-  o << "<text x='" << left << "' y='" << axis + 140 << "' fill='#555'>stations 1.." << z.size() << "; length "
+}
+
+}  // namespace
+
+std::string rotorSvg(const RotorModel& m, const Units& u) {
+  const auto z = m.stationPositions();
+  const double length = std::max(z.back(), 1e-12);
+  double dmax = 0.0;
+  for (const auto& s : m.segments) dmax = std::max({dmax, s.outer_diameter, s.mass_outer_diameter});
+  if (dmax <= 0.0) dmax = length / 20.0;
+  const double W = 960, left = 50, right = 40, width = W - left - right;
+  const Frame f{left, width / length, 70.0 / dmax, 130};
+  std::ostringstream o;
+  o.precision(5);
+  o << "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 " << W << " 300' width='100%' role='img' "
+    << "aria-label='rotor drawing' font-family='sans-serif' font-size='11'>\n"
+    << "<line x1='" << left - 20 << "' y1='" << f.axis << "' x2='" << W - 10 << "' y2='" << f.axis
+    << "' stroke='#888' stroke-dasharray='8 3 2 3'/>\n";
+  drawSegments(m, u, z, f, o);
+  drawBodies(m, u, z, f, o);
+  drawSupports(m, z, f, o);
+  drawStations(z, f, o);
+  o << "<text x='" << left << "' y='" << f.axis + 140 << "' fill='#555'>stations 1.." << z.size() << "; length "
     << u.fromSI(Quantity::Length, length) << " " << u.label(Quantity::Length)
-    << "; diameters drawn at " << std::setprecision(3) << sy / sx << " times the length scale</text>\n";
+    << "; diameters drawn at " << std::setprecision(3) << f.sy / f.sx << " times the length scale</text>\n";
   o << "</svg>\n";
   return o.str();
 }

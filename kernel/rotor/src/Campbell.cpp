@@ -136,105 +136,133 @@ double mac(const std::vector<double>& a, const std::vector<double>& b) {
   return aa > 0 && bb > 0 ? ab * ab / (aa * bb) : 0.0;
 }
 
-}  // namespace
-
-CampbellResult campbellDiagram(const RotorModel& model, const ElementTransfer& element,
-                               const std::vector<const BearingImpedance*>& bearings, const EigenStrategy& search,
-                               const CampbellRequest& rq) {
+/// InputError unless the request has at least 2 increasing speeds and at least one mode.
+void checkRequest(const CampbellRequest& rq) {
   if (rq.speeds.size() < 2) throw InputError("Campbell diagram: at least 2 speeds are needed");
   for (std::size_t i = 1; i < rq.speeds.size(); ++i)
     if (!(rq.speeds[i] > rq.speeds[i - 1])) throw InputError("Campbell diagram: speeds must increase");
   if (rq.modes < 1) throw InputError("Campbell diagram: modes must be >= 1");
-  const auto grid = makeGrid(rq.nu_min, rq.nu_max, rq.points, rq.spacing);
-  const LateralSystem system(model, element, modelSupports(model, bearings), rq.nu_max);
-  const auto z = model.stationPositions();
-  const double length = z.back() - z.front();
-  CampbellResult out;
-  out.speeds = rq.speeds;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::size_t total = 2 * (rq.speeds.size() + rq.orders.size());  // speeds and order lines, both senses
-  std::size_t done = 0;
+}
 
-  // mode signatures (nodal deflections and slopes x rotor length, for the assurance criterion)
-  // from the factors the search left next to each root, or assembled afresh
+/// What both whirl senses of the speed sweep share: the first speed's grid, the rotor length,
+/// the progress count and the scratch storage of the searches.
+struct Sweep {
+  std::vector<double> grid;
+  double length = 0.0;
+  std::size_t done = 0, total = 0;
   LateralWorkspace ws;
   std::vector<FactorKeeper::Slot> slots;
   std::vector<double> g;
-  for (Whirl sense : {Whirl::Forward, Whirl::Backward}) {
-    std::vector<CampbellCurve> curves;
-    std::vector<std::vector<double>> last_shape;  // per curve
-    std::vector<std::vector<double>> shapes;      // per root at this speed
-    RootHistory history;
-    for (std::size_t k = 0; k < rq.speeds.size(); ++k) {
-      const double spin = rq.speeds[k];
-      const bool exact = spin == 0.0 || sense == Whirl::Backward || system.totalPolarInertia() == 0.0;
-      LateralFrequencyFunction f(system, spin, sense, exact && system.bearingsConstant({spin, rq.nu_min, sense},
-                                                                                        {spin, rq.nu_max, sense}));
-      // continuation: after the first speed, bracket each root tightly around its
-      // prediction from the previous speeds (the search counts and splits if one escaped)
-      if (history.size() >= 1)
-        predictedGrid(history, spin, rq.nu_min, rq.nu_max, g);
-      else
-        g = grid;
-      const FactorKeeper keeper(f, g, slots);
-      const SearchResult r = search.findRoots(keeper, g);
-      out.evaluations += f.evaluations();
-      if (rq.progress) rq.progress(++done, total);
-      for (const auto& w : r.warnings) {
-        std::ostringstream os;
-        os << radPerSecToRpm(spin) << " rpm " << name(sense) << ": " << w;
-        out.warnings.push_back(os.str());
-      }
-      std::vector<double> freq;
-      for (const Root& root : r.roots) freq.push_back(root.x);
-      history.add(spin, freq);
-      shapes.resize(freq.size());
-      for (std::size_t i = 0; i < freq.size(); ++i) {
-        if (const BandMatrix<double>* lu = keeper.near(freq[i], 1e-9))
-          nodalNullVector(*lu, freq[i], shapes[i], 2);
-        else
-          lateralNodalShape(system, {spin, freq[i], sense}, ws, shapes[i]);
-        for (std::size_t j = 1; j < shapes[i].size(); j += 2) shapes[i][j] *= length;  // slopes x length
-      }
-      if (k == 0) {
-        for (std::size_t i = 0; i < freq.size() && int(i) < rq.modes; ++i) {
-          CampbellCurve c;
-          c.sense = sense;
-          c.mode = int(i) + 1;
-          c.frequency.assign(rq.speeds.size(), nan);
-          c.frequency[0] = freq[i];
-          curves.push_back(c);
-          last_shape.push_back(shapes[i]);
-        }
-        continue;
-      }
-      // assign roots to curves by decreasing assurance criterion (greedy, one-to-one)
-      struct Pair {
-        double score;
-        std::size_t curve, root;
-      };
-      std::vector<Pair> pairs;
-      for (std::size_t c = 0; c < curves.size(); ++c)
-        for (std::size_t i = 0; i < freq.size(); ++i) pairs.push_back({mac(last_shape[c], shapes[i]), c, i});
-      std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.score > b.score; });
-      std::vector<bool> curve_done(curves.size(), false), root_done(freq.size(), false);
-      for (const auto& p : pairs) {
-        if (curve_done[p.curve] || root_done[p.root] || p.score < 0.5) continue;
-        curve_done[p.curve] = root_done[p.root] = true;
-        curves[p.curve].frequency[k] = freq[p.root];
-        last_shape[p.curve] = shapes[p.root];
-      }
-      for (std::size_t c = 0; c < curves.size(); ++c) {
-        if (curve_done[c]) continue;
-        std::ostringstream os;
-        os << name(sense) << " mode " << curves[c].mode << " not found at " << radPerSecToRpm(spin)
-           << " rpm (left the window or changed shape beyond recognition)";
-        out.warnings.push_back(os.str());
-      }
-    }
-    for (auto& c : curves) out.curves.push_back(std::move(c));
-  }
+};
 
+/// The roots at one speed and, in `shapes`, their mode signatures (nodal deflections and
+/// slopes x rotor length, for the assurance criterion) from the factors the search left
+/// next to each root, or assembled afresh. After the first speed the grid brackets each root
+/// tightly around its prediction from `history` (the search counts and splits if one escaped);
+/// the roots are added to the history. Appends evaluations and warnings to `out`.
+std::vector<double> rootsAt(const LateralSystem& system, const EigenStrategy& search, const CampbellRequest& rq,
+                            Whirl sense, double spin, RootHistory& history, Sweep& sw,
+                            std::vector<std::vector<double>>& shapes, CampbellResult& out) {
+  const bool exact = spin == 0.0 || sense == Whirl::Backward || system.totalPolarInertia() == 0.0;
+  LateralFrequencyFunction f(system, spin, sense, exact && system.bearingsConstant({spin, rq.nu_min, sense},
+                                                                                    {spin, rq.nu_max, sense}));
+  if (history.size() >= 1)
+    predictedGrid(history, spin, rq.nu_min, rq.nu_max, sw.g);
+  else
+    sw.g = sw.grid;
+  const FactorKeeper keeper(f, sw.g, sw.slots);
+  const SearchResult r = search.findRoots(keeper, sw.g);
+  out.evaluations += f.evaluations();
+  if (rq.progress) rq.progress(++sw.done, sw.total);
+  for (const auto& w : r.warnings) {
+    std::ostringstream os;
+    os << radPerSecToRpm(spin) << " rpm " << name(sense) << ": " << w;
+    out.warnings.push_back(os.str());
+  }
+  std::vector<double> freq;
+  for (const Root& root : r.roots) freq.push_back(root.x);
+  history.add(spin, freq);
+  shapes.resize(freq.size());
+  for (std::size_t i = 0; i < freq.size(); ++i) {
+    if (const BandMatrix<double>* lu = keeper.near(freq[i], 1e-9))
+      nodalNullVector(*lu, freq[i], shapes[i], 2);
+    else
+      lateralNodalShape(system, {spin, freq[i], sense}, sw.ws, shapes[i]);
+    for (std::size_t j = 1; j < shapes[i].size(); j += 2) shapes[i][j] *= sw.length;  // slopes x length
+  }
+  return freq;
+}
+
+/// The curves of one whirl sense and the latest signature of each.
+struct Curves {
+  std::vector<CampbellCurve> curves;
+  std::vector<std::vector<double>> last_shape;
+};
+
+/// Starts one curve for each of the first `modes` roots at the first speed.
+void startCurves(Whirl sense, const std::vector<double>& freq, const std::vector<std::vector<double>>& shapes,
+                 const CampbellRequest& rq, Curves& c) {
+  for (std::size_t i = 0; i < freq.size() && int(i) < rq.modes; ++i) {
+    CampbellCurve curve;
+    curve.sense = sense;
+    curve.mode = int(i) + 1;
+    curve.frequency.assign(rq.speeds.size(), std::numeric_limits<double>::quiet_NaN());
+    curve.frequency[0] = freq[i];
+    c.curves.push_back(curve);
+    c.last_shape.push_back(shapes[i]);
+  }
+}
+
+/// Assigns the roots at speed k to the curves by decreasing assurance criterion (greedy,
+/// one-to-one, at least 0.5); warns of every curve left without a root.
+void assignRoots(std::size_t k, double spin, const std::vector<double>& freq,
+                 const std::vector<std::vector<double>>& shapes, Curves& c, std::vector<std::string>& warnings) {
+  struct Pair {
+    double score;
+    std::size_t curve, root;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t j = 0; j < c.curves.size(); ++j)
+    for (std::size_t i = 0; i < freq.size(); ++i) pairs.push_back({mac(c.last_shape[j], shapes[i]), j, i});
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.score > b.score; });
+  std::vector<bool> curve_done(c.curves.size(), false), root_done(freq.size(), false);
+  for (const auto& p : pairs) {
+    if (curve_done[p.curve] || root_done[p.root] || p.score < 0.5) continue;
+    curve_done[p.curve] = root_done[p.root] = true;
+    c.curves[p.curve].frequency[k] = freq[p.root];
+    c.last_shape[p.curve] = shapes[p.root];
+  }
+  for (std::size_t j = 0; j < c.curves.size(); ++j) {
+    if (curve_done[j]) continue;
+    std::ostringstream os;
+    os << name(c.curves[j].sense) << " mode " << c.curves[j].mode << " not found at " << radPerSecToRpm(spin)
+       << " rpm (left the window or changed shape beyond recognition)";
+    warnings.push_back(os.str());
+  }
+}
+
+/// Follows the curves of one whirl sense across the speeds and appends them to `out`.
+void followCurves(const LateralSystem& system, const EigenStrategy& search, const CampbellRequest& rq, Whirl sense,
+                  Sweep& sw, CampbellResult& out) {
+  Curves c;
+  std::vector<std::vector<double>> shapes;  // per root at this speed
+  RootHistory history;
+  for (std::size_t k = 0; k < rq.speeds.size(); ++k) {
+    const double spin = rq.speeds[k];
+    const std::vector<double> freq = rootsAt(system, search, rq, sense, spin, history, sw, shapes, out);
+    if (k == 0)
+      startCurves(sense, freq, shapes, rq, c);
+    else
+      assignRoots(k, spin, freq, shapes, c, out.warnings);
+  }
+  for (auto& curve : c.curves) out.curves.push_back(std::move(curve));
+}
+
+/// The crossings of every order line with the whirl frequencies, found exactly as critical
+/// speeds on the line, both whirl senses.
+void orderCrossings(const RotorModel& model, const ElementTransfer& element,
+                    const std::vector<const BearingImpedance*>& bearings, const EigenStrategy& search,
+                    const CampbellRequest& rq, Sweep& sw, CampbellResult& out) {
   for (double order : rq.orders) {
     CriticalSpeedRequest cq;
     cq.spin_min = std::max(rq.speeds.front(), 1e-6 * rq.speeds.back());
@@ -249,9 +277,27 @@ CampbellResult campbellDiagram(const RotorModel& model, const ElementTransfer& e
         out.crossings.push_back({order, sense, m.spin, m.frequency});
       out.evaluations += stats.evaluations;
       for (const auto& w : stats.warnings) out.warnings.push_back(w);
-      if (rq.progress) rq.progress(++done, total);
+      if (rq.progress) rq.progress(++sw.done, sw.total);
     }
   }
+}
+
+}  // namespace
+
+CampbellResult campbellDiagram(const RotorModel& model, const ElementTransfer& element,
+                               const std::vector<const BearingImpedance*>& bearings, const EigenStrategy& search,
+                               const CampbellRequest& rq) {
+  checkRequest(rq);
+  Sweep sw;
+  sw.grid = makeGrid(rq.nu_min, rq.nu_max, rq.points, rq.spacing);
+  const LateralSystem system(model, element, modelSupports(model, bearings), rq.nu_max);
+  const auto z = model.stationPositions();
+  sw.length = z.back() - z.front();
+  sw.total = 2 * (rq.speeds.size() + rq.orders.size());  // speeds and order lines, both senses
+  CampbellResult out;
+  out.speeds = rq.speeds;
+  for (Whirl sense : {Whirl::Forward, Whirl::Backward}) followCurves(system, search, rq, sense, sw, out);
+  orderCrossings(model, element, bearings, search, rq, sw, out);
   return out;
 }
 

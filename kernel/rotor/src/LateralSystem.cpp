@@ -33,14 +33,23 @@ std::vector<Support> modelSupports(const RotorModel& model,
 LateralSystem::LateralSystem(const RotorModel& model, const ElementTransfer& element,
                              std::vector<Support> supports, double nu_max)
     : model_(model), element_(element), supports_(std::move(supports)) {
-  const auto z = model.stationPositions();
-  const int stations = model.stationCount();
+  splitSegments(nu_max);
+  addInertias();
+  for (std::size_t i = 0; i < supports_.size(); ++i)
+    if (dynamic_cast<const PedestalBearing*>(supports_[i].bearing)) pedestal_supports_.push_back(i);
+  cutSpans(requiredNodes(), nu_max);
+  fixConstrainedDofs();
+}
+
+void LateralSystem::splitSegments(double nu_max) {
+  const auto z = model_.stationPositions();
+  const int stations = model_.stationCount();
   station_point_.resize(std::size_t(stations));
   point_z_.push_back(z[0]);
   station_point_[0] = 0;
-  for (int k = 0; k < int(model.segments.size()); ++k) {
-    const SegmentSection s = model.section(k);
-    const int n = element.pieces(s, nu_max);
+  for (int k = 0; k < int(model_.segments.size()); ++k) {
+    const SegmentSection s = model_.section(k);
+    const int n = element_.pieces(s, nu_max);
     if (n < 1) throw PluginError("element returned a piece count < 1");
     const double len = s.length / n;
     int type = -1;  // share the piece type with the previous segment if identical
@@ -60,10 +69,12 @@ LateralSystem::LateralSystem(const RotorModel& model, const ElementTransfer& ele
     }
     station_point_[std::size_t(k) + 1] = int(point_z_.size()) - 1;
   }
+}
 
+void LateralSystem::addInertias() {
   inertia_.assign(point_z_.size(), NodeInertia{});
-  for (int k = 0; k < int(model.segments.size()); ++k) {
-    const EndInertia e = element.endInertia(model.section(k));
+  for (int k = 0; k < int(model_.segments.size()); ++k) {
+    const EndInertia e = element_.endInertia(model_.section(k));
     for (int st : {k, k + 1}) {
       auto& ni = inertia_[std::size_t(station_point_[std::size_t(st)])];
       ni.mass += e.mass;
@@ -72,25 +83,28 @@ LateralSystem::LateralSystem(const RotorModel& model, const ElementTransfer& ele
       total_polar_ += e.polar;
     }
   }
-  std::vector<bool> must_be_node(point_z_.size(), false);
-  must_be_node.front() = must_be_node.back() = true;
-  auto mark = [&](int station) { must_be_node[std::size_t(station_point_[std::size_t(station)])] = true; };
-  for (const auto& b : model.bodies) {
+  for (const auto& b : model_.bodies) {
     auto& ni = inertia_[std::size_t(station_point_[std::size_t(b.station)])];
     ni.mass += b.mass;
     ni.mass_offset += b.mass * b.cg_offset;
     ni.transverse += b.transverse + b.mass * b.cg_offset * b.cg_offset;
     ni.polar += b.polar;
     total_polar_ += b.polar;
-    mark(b.station);
   }
-  for (const auto& b : supports_) mark(b.station);
-  for (std::size_t i = 0; i < supports_.size(); ++i)
-    if (dynamic_cast<const PedestalBearing*>(supports_[i].bearing)) pedestal_supports_.push_back(i);
-  for (const auto& c : model.constraints) mark(c.station);
-  for (const auto& a : model.actions) mark(a.station);
+}
 
-  // spans: cut at required nodes and wherever the accumulated phase would exceed the limit
+std::vector<bool> LateralSystem::requiredNodes() const {
+  std::vector<bool> must_be_node(point_z_.size(), false);
+  must_be_node.front() = must_be_node.back() = true;
+  auto mark = [&](int station) { must_be_node[std::size_t(station_point_[std::size_t(station)])] = true; };
+  for (const auto& b : model_.bodies) mark(b.station);
+  for (const auto& b : supports_) mark(b.station);
+  for (const auto& c : model_.constraints) mark(c.station);
+  for (const auto& a : model_.actions) mark(a.station);
+  return must_be_node;
+}
+
+void LateralSystem::cutSpans(const std::vector<bool>& must_be_node, double nu_max) {
   point_node_.assign(point_z_.size(), -1);
   node_point_.push_back(0);
   point_node_[0] = 0;
@@ -115,7 +129,10 @@ LateralSystem::LateralSystem(const RotorModel& model, const ElementTransfer& ele
       acc = 0.0;
     }
   }
-  for (const auto& c : model.constraints) {
+}
+
+void LateralSystem::fixConstrainedDofs() {
+  for (const auto& c : model_.constraints) {
     const int node = point_node_[std::size_t(station_point_[std::size_t(c.station)])];
     if (c.deflection) fixed_dofs_.push_back(2 * node);
     if (c.slope) fixed_dofs_.push_back(2 * node + 1);

@@ -19,14 +19,21 @@ double torsionalPhase(const SegmentSection& s, double length, double nu) {
 
 TorsionalSystem::TorsionalSystem(const RotorModel& model, const ElementTransfer& element, double nu_max)
     : model_(model), element_(element) {
-  const auto z = model.stationPositions();
-  const int stations = model.stationCount();
+  splitSegments(nu_max);
+  cutSpans(requiredNodes(), nu_max);
+  addNodalTerms();
+  checkSpans(nu_max);
+}
+
+void TorsionalSystem::splitSegments(double nu_max) {
+  const auto z = model_.stationPositions();
+  const int stations = model_.stationCount();
   station_point_.resize(std::size_t(stations));
   point_z_.push_back(z[0]);
   station_point_[0] = 0;
-  for (int k = 0; k < int(model.segments.size()); ++k) {
-    const SegmentSection s = model.section(k);
-    const int n = element.pieces(s, nu_max);
+  for (int k = 0; k < int(model_.segments.size()); ++k) {
+    const SegmentSection s = model_.section(k);
+    const int n = element_.pieces(s, nu_max);
     if (n < 1) throw PluginError("element returned a piece count < 1");
     const double len = s.length / n;
     int type = -1;  // share the piece type with the previous segment if identical
@@ -47,21 +54,22 @@ TorsionalSystem::TorsionalSystem(const RotorModel& model, const ElementTransfer&
     }
     station_point_[std::size_t(k) + 1] = int(point_z_.size()) - 1;
   }
+}
 
+std::vector<bool> TorsionalSystem::requiredNodes() const {
   std::vector<bool> must_be_node(point_z_.size(), false);
   must_be_node.front() = must_be_node.back() = true;
   auto mark = [&](int station) { must_be_node[std::size_t(station_point_[std::size_t(station)])] = true; };
-  for (const auto& b : model.bodies) {
-    mark(b.station);
-    body_polar_ += b.polar;
-  }
-  for (const auto& t : model.torsional_springs) mark(t.station);
-  for (const auto& c : model.constraints)
+  for (const auto& b : model_.bodies) mark(b.station);
+  for (const auto& t : model_.torsional_springs) mark(t.station);
+  for (const auto& c : model_.constraints)
     if (c.twist) mark(c.station);
-  for (const auto& a : model.actions)
+  for (const auto& a : model_.actions)
     if (a.torque) mark(a.station);
+  return must_be_node;
+}
 
-  // spans: cut at required nodes and wherever the accumulated phase would exceed the limit
+void TorsionalSystem::cutSpans(const std::vector<bool>& must_be_node, double nu_max) {
   point_node_.assign(point_z_.size(), -1);
   node_point_.push_back(0);
   point_node_[0] = 0;
@@ -86,23 +94,28 @@ TorsionalSystem::TorsionalSystem(const RotorModel& model, const ElementTransfer&
       acc = 0.0;
     }
   }
+}
 
+void TorsionalSystem::addNodalTerms() {
   node_term_inertia_.assign(node_point_.size(), 0.0);
   node_term_spring_.assign(node_point_.size(), 0.0);
   auto nodeOf = [&](int station) { return std::size_t(point_node_[std::size_t(station_point_[std::size_t(station)])]); };
-  for (const auto& b : model.bodies) node_term_inertia_[nodeOf(b.station)] += b.polar;
-  for (const auto& t : model.torsional_springs) {
+  for (const auto& b : model_.bodies) {
+    node_term_inertia_[nodeOf(b.station)] += b.polar;
+    body_polar_ += b.polar;
+  }
+  for (const auto& t : model_.torsional_springs) {
     node_term_spring_[nodeOf(t.station)] += t.k;
     grounded_ = grounded_ || t.k > 0.0;
   }
-  for (const auto& c : model.constraints) {
+  for (const auto& c : model_.constraints) {
     if (!c.twist) continue;
     fixed_dofs_.push_back(int(nodeOf(c.station)));
     grounded_ = true;
   }
+}
 
-  // A span of one long piece could pass its own clamped-clamped frequency (pole of its
-  // dynamic stiffness, and a wrong root count) if the element's pieces are too long.
+void TorsionalSystem::checkSpans(double nu_max) const {
   TorsionalWorkspace ws;
   pieceTransfers(nu_max, ws);
   for (const Span& s : spans_) {

@@ -105,6 +105,19 @@ class Shock final : public Analysis {
     std::vector<ChannelExtreme> ext;
     double ms = 0.0;
   };
+  /// The exact modal solution (kept in `exact` for the SRS) and its extremes, refined on a
+  /// finer grid if the output step is too coarse for the highest mode.
+  Run exactRun(const SixDofSystem& sys, std::unique_ptr<ExactTransient>& exact) const;
+  /// The time integrator's history (with progress) and its sampled extremes; `rep` receives
+  /// its counters.
+  Run integratorRun(const IsolatedMassSystem& iso, Progress& progress, IntegrationReport& rep) const;
+  /// One line per run: its time and how its extremes were found.
+  void costLines(const std::vector<Run>& runs, const IntegrationReport& rep, Results& rec) const;
+  /// The largest |integrator - exact| of every kind of channel over the history, relative to
+  /// its peak.
+  void crossCheckTable(const SixDofSystem& sys, const Units& u, const std::vector<Run>& runs, Results& rec) const;
+  /// Every run's time history: base acceleration and the CG channels (CSV only).
+  void historyTables(const IsolatedMassSystem& iso, const std::vector<Run>& runs, Results& rec) const;
   void extremeTables(const IsolatedMassSystem& iso, const std::vector<Run>& runs, Results& rec) const;
   void srsTable(const IsolatedMassSystem& iso, const ExactTransient* exact, const std::vector<Run>& runs, Results& rec) const;
   const tables::shock::Specs& specs() const { return pulse_ ? tables::shock::halfSine() : tables::shock::arbitrary(); }
@@ -182,8 +195,6 @@ void Shock::prepare(AnalysisSystem& system, const std::string&) {
 Results Shock::run(const AnalysisSystem& system, Progress& progress) const {
   const auto& iso = system.as<IsolatedMassSystem>(name_);
   const SixDofSystem& sys = iso.system();
-  const Units& u = iso.outputUnits();
-  const double g = iso.model().units.gravitySI();
   Results rec;
   rec.line("Shock (" + name_ + "): " + title_ + ", from " + significant(times_.front()) + " to " + significant(times_.back()) +
            " s, " + std::to_string(times_.size()) + " output times");
@@ -193,32 +204,47 @@ Results Shock::run(const AnalysisSystem& system, Progress& progress) const {
   }
   std::vector<Run> runs;
   std::unique_ptr<ExactTransient> exact;
-  if (exact_) {
-    const auto t0 = Clock::now();
-    exact = std::make_unique<ExactTransient>(sys, axis_, *input_);
-    Run r{"exact", exact->history(times_), {}, 0.0};
-    // extremes need >= 20 samples per period of the highest mode; refine on a finer grid if not
-    const double step_max = 1.0 / (20.0 * sys.dampedModes().maxRate() / kTwoPi);
-    double coarse = 0.0;
-    for (std::size_t i = 0; i + 1 < times_.size(); ++i) coarse = std::max(coarse, times_[i + 1] - times_[i]);
-    r.ext = coarse <= step_max ? exact->extremes(r.h)
-                               : exact->extremes(exact->history(uniformTimes(times_.front(), times_.back(), step_max)));
-    r.ms = msSince(t0);
-    runs.push_back(std::move(r));
-  }
+  if (exact_) runs.push_back(exactRun(sys, exact));
   IntegrationReport rep;
-  if (cvode_) {
-    const auto t0 = Clock::now();
-    Run r;
-    {
-      ProgressTask task(progress, name_ + " (" + iso.integratorKey() + ")", times_.size());
-      r = Run{iso.integratorKey(), integrateTransient(sys, axis_, *input_, iso.integrator(), times_, &rep, task.callback()), {}, 0.0};
-    }
-    r.ext = sampledExtremes(r.h);
-    r.ms = msSince(t0);
-    runs.push_back(std::move(r));
-  }
+  if (cvode_) runs.push_back(integratorRun(iso, progress, rep));
   extremeTables(iso, runs, rec);
+  costLines(runs, rep, rec);
+  rec.evaluations[name_ + "_extremes"] += long(rep.rhs_evaluations);
+  if (runs.size() == 2) crossCheckTable(sys, iso.outputUnits(), runs, rec);
+  rec.line("");
+  if (iso.writeHistories()) historyTables(iso, runs, rec);  // histories: CSV only, they can be long
+  if (srs_) srsTable(iso, exact.get(), runs, rec);
+  return rec;
+}
+
+Shock::Run Shock::exactRun(const SixDofSystem& sys, std::unique_ptr<ExactTransient>& exact) const {
+  const auto t0 = Clock::now();
+  exact = std::make_unique<ExactTransient>(sys, axis_, *input_);
+  Run r{"exact", exact->history(times_), {}, 0.0};
+  // extremes need >= 20 samples per period of the highest mode; refine on a finer grid if not
+  const double step_max = 1.0 / (20.0 * sys.dampedModes().maxRate() / kTwoPi);
+  double coarse = 0.0;
+  for (std::size_t i = 0; i + 1 < times_.size(); ++i) coarse = std::max(coarse, times_[i + 1] - times_[i]);
+  r.ext = coarse <= step_max ? exact->extremes(r.h)
+                             : exact->extremes(exact->history(uniformTimes(times_.front(), times_.back(), step_max)));
+  r.ms = msSince(t0);
+  return r;
+}
+
+Shock::Run Shock::integratorRun(const IsolatedMassSystem& iso, Progress& progress, IntegrationReport& rep) const {
+  const auto t0 = Clock::now();
+  Run r;
+  {
+    ProgressTask task(progress, name_ + " (" + iso.integratorKey() + ")", times_.size());
+    r = Run{iso.integratorKey(), integrateTransient(iso.system(), axis_, *input_, iso.integrator(), times_, &rep, task.callback()),
+            {}, 0.0};
+  }
+  r.ext = sampledExtremes(r.h);
+  r.ms = msSince(t0);
+  return r;
+}
+
+void Shock::costLines(const std::vector<Run>& runs, const IntegrationReport& rep, Results& rec) const {
   for (const auto& r : runs) {
     std::string line = "  " + r.solver + ": " + fixed(r.ms, 2) + " ms";
     if (r.solver == "exact") line += " (closed form per segment; extremes refined on the derivative, not sampled)";
@@ -228,37 +254,38 @@ Results Shock::run(const AnalysisSystem& system, Progress& progress) const {
               " rejected steps, " + std::to_string(rep.restarts) + " restart(s) at breakpoints; extremes are the largest samples)";
     rec.line(line);
   }
-  rec.evaluations[name_ + "_extremes"] += long(rep.rhs_evaluations);
-  if (runs.size() == 2) {
-    Table x = makeTable(specs().cross_check, u, {{"solver", runs[1].solver}});
-    const char* names[3] = {"CG acceleration (x, y, z, rx, ry, rz)", "CG relative displacement and rotation", "isolator deflections"};
-    for (int kind = 0; kind < 3; ++kind) {
-      double worst = 0.0;
-      for (int c = 0; c < sys.channels().size(); ++c) {
-        const bool in = kind == 0 ? (c >= 6 && c < 12) : kind == 1 ? c < 6 : c >= 12;
-        if (!in) continue;
-        const double scale = runs[0].h.values.col(c).cwiseAbs().maxCoeff();
-        if (scale == 0.0) continue;
-        worst = std::max(worst, (runs[1].h.values.col(c) - runs[0].h.values.col(c)).cwiseAbs().maxCoeff() / scale);
-      }
-      x.rows.push_back({std::string(names[kind]), worst});
+}
+
+void Shock::crossCheckTable(const SixDofSystem& sys, const Units& u, const std::vector<Run>& runs, Results& rec) const {
+  Table x = makeTable(specs().cross_check, u, {{"solver", runs[1].solver}});
+  const char* names[3] = {"CG acceleration (x, y, z, rx, ry, rz)", "CG relative displacement and rotation", "isolator deflections"};
+  for (int kind = 0; kind < 3; ++kind) {
+    double worst = 0.0;
+    for (int c = 0; c < sys.channels().size(); ++c) {
+      const bool in = kind == 0 ? (c >= 6 && c < 12) : kind == 1 ? c < 6 : c >= 12;
+      if (!in) continue;
+      const double scale = runs[0].h.values.col(c).cwiseAbs().maxCoeff();
+      if (scale == 0.0) continue;
+      worst = std::max(worst, (runs[1].h.values.col(c) - runs[0].h.values.col(c)).cwiseAbs().maxCoeff() / scale);
     }
-    rec.add(std::move(x));
-    rec.line("");
+    x.rows.push_back({std::string(names[kind]), worst});
   }
+  rec.add(std::move(x));
   rec.line("");
-  if (iso.writeHistories())  // histories: CSV only, they can be long
-    for (const auto& r : runs) {
-      Table h = r.solver == "exact" ? makeTable(specs().history, u) : makeTable(specs().history_solver, u, {{"solver", r.solver}});
-      for (std::size_t i = 0; i < r.h.time.size(); ++i) {
-        std::vector<Cell> row{r.h.time[i], (*input_)(r.h.time[i]) / g};
-        appendCg(u, r.h.values.row(Eigen::Index(i)).transpose(), row);
-        h.rows.push_back(std::move(row));
-      }
-      rec.add(std::move(h));
+}
+
+void Shock::historyTables(const IsolatedMassSystem& iso, const std::vector<Run>& runs, Results& rec) const {
+  const Units& u = iso.outputUnits();
+  const double g = iso.model().units.gravitySI();
+  for (const auto& r : runs) {
+    Table h = r.solver == "exact" ? makeTable(specs().history, u) : makeTable(specs().history_solver, u, {{"solver", r.solver}});
+    for (std::size_t i = 0; i < r.h.time.size(); ++i) {
+      std::vector<Cell> row{r.h.time[i], (*input_)(r.h.time[i]) / g};
+      appendCg(u, r.h.values.row(Eigen::Index(i)).transpose(), row);
+      h.rows.push_back(std::move(row));
     }
-  if (srs_) srsTable(iso, exact.get(), runs, rec);
-  return rec;
+    rec.add(std::move(h));
+  }
 }
 
 void Shock::extremeTables(const IsolatedMassSystem& iso, const std::vector<Run>& runs, Results& rec) const {

@@ -43,17 +43,18 @@ StudyOptions optionsFor(const CompareOptions& o, const Combination& c, std::size
   return r;
 }
 
-}  // namespace
-
-int runComparison(const Registry& registry, const CompareOptions& o, std::ostream& out, Progress& progress) {
+/// InputError unless every --reference pair is section.key=value and at most one of
+/// --reference and --exact is given.
+void checkReferenceOptions(const CompareOptions& o) {
   for (const auto& r : o.reference)
     if (r.find('=') == std::string::npos) throw InputError("--reference '" + r + "': expected section.key=value");
   if (!o.exact_file.empty() && !o.reference.empty())
     throw InputError("whirl compare: give either --reference or --exact, not both");
-  const StudySettings base = baseSettings(o.run);
-  const std::vector<Combination> combos =
-      combinations(o.axes, registry, [&base](const std::string& key) { return base.has(key) ? base.text(key, "") : ""; });
+}
 
+/// The reference: the exact-values file, the combination --reference names, or else the
+/// last (most refined) combination.
+Reference chooseReference(const CompareOptions& o, const std::vector<Combination>& combos) {
   Reference reference;
   if (!o.exact_file.empty()) {
     reference.exact = readExactValues(o.exact_file);
@@ -63,8 +64,12 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
     const std::string label = combos[std::size_t(reference.combination)].label();
     reference.description = (o.reference.empty() ? "the most refined combination: " : "combination: ") + label;
   }
+  return reference;
+}
 
-  // every combination is read and checked before anything runs
+/// Reads and checks every combination's study before anything runs (InputError naming the
+/// combination).
+void checkCombinations(const Registry& registry, const CompareOptions& o, const std::vector<Combination>& combos) {
   for (std::size_t c = 0; c < combos.size(); ++c) {
     try {
       const Study check(registry, optionsFor(o, combos[c], c));
@@ -73,46 +78,49 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
                        combos[c].label() + "): " + e.what());
     }
   }
+}
 
-  out << "Whirl compare: " << o.run.model_path << ", " << combos.size() << " combinations; reference: "
-      << reference.description << "\n";
+/// Runs every combination into runs/NN/ (its report in report.txt); a numerical failure is
+/// kept as the run's outcome.
+std::vector<RunOutcome> runAll(const Registry& registry, const CompareOptions& o,
+                               const std::vector<Combination>& combos, Progress& progress) {
   std::vector<RunOutcome> runs(combos.size());
-  {
-    ProgressTask task(progress, "compare: " + std::to_string(combos.size()) + " combinations", combos.size());
-    for (std::size_t c = 0; c < combos.size(); ++c) {
-      const StudyOptions r = optionsFor(o, combos[c], c);
-      fs::create_directories(r.output_dir);
-      std::ofstream report((fs::path(r.output_dir) / "report.txt").string());
-      try {
-        const Results rec = runToFolder(registry, r, report);
-        runs[c].values = resultValues(rec);
-        runs[c].evaluations = rec.evaluations;
-        runs[c].seconds = rec.analysis_seconds;
-        runs[c].warnings = rec.warnings;
-      } catch (const NumericalError& e) {
-        runs[c].failure = e.what();
-      }
-      task.step();
+  ProgressTask task(progress, "compare: " + std::to_string(combos.size()) + " combinations", combos.size());
+  for (std::size_t c = 0; c < combos.size(); ++c) {
+    const StudyOptions r = optionsFor(o, combos[c], c);
+    fs::create_directories(r.output_dir);
+    std::ofstream report((fs::path(r.output_dir) / "report.txt").string());
+    try {
+      const Results rec = runToFolder(registry, r, report);
+      runs[c].values = resultValues(rec);
+      runs[c].evaluations = rec.evaluations;
+      runs[c].seconds = rec.analysis_seconds;
+      runs[c].warnings = rec.warnings;
+    } catch (const NumericalError& e) {
+      runs[c].failure = e.what();
     }
+    task.step();
   }
+  return runs;
+}
 
-  ComparisonTables tables = compareRuns(o.axes, combos, runs, reference);
-  if (!o.only.empty()) {
-    auto& rows = tables.comparison.rows;
-    rows.erase(std::remove_if(rows.begin(), rows.end(),
-                              [&o](const std::vector<Cell>& row) {
-                                const std::string& id = std::get<std::string>(row.front());
-                                return std::none_of(o.only.begin(), o.only.end(), [&id](const std::string& text) {
-                                  return id.find(text) != std::string::npos;
-                                });
-                              }),
-               rows.end());
-    if (rows.empty()) throw InputError("--only: no quantity id contains the given text; see an unfiltered compare.csv");
-  }
-  fs::create_directories(o.output_dir);
-  const fs::path dir(o.output_dir);
-  writeCsv(tables.comparison, (dir / "compare.csv").string());
-  writeCsv(tables.combinations, (dir / "combinations.csv").string());
+/// Keeps the comparison rows whose quantity id contains one of the --only texts (InputError
+/// if none does).
+void keepOnly(std::vector<std::vector<Cell>>& rows, const std::vector<std::string>& only) {
+  rows.erase(std::remove_if(rows.begin(), rows.end(),
+                            [&only](const std::vector<Cell>& row) {
+                              const std::string& id = std::get<std::string>(row.front());
+                              return std::none_of(only.begin(), only.end(), [&id](const std::string& text) {
+                                return id.find(text) != std::string::npos;
+                              });
+                            }),
+             rows.end());
+  if (rows.empty()) throw InputError("--only: no quantity id contains the given text; see an unfiltered compare.csv");
+}
+
+/// The record of compare.json: files, reference, varied and set keys, warnings and both tables.
+Results compareRecord(const CompareOptions& o, const Reference& reference, const ComparisonTables& tables,
+                      const std::vector<RunOutcome>& runs) {
   Results record;
   record.info["model_file"] = o.run.model_path;
   record.info["study_file"] = o.run.study_path;
@@ -129,8 +137,12 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
   for (std::size_t c = 0; c < runs.size(); ++c)
     if (!runs[c].failure.empty()) record.warnings.push_back("combination " + std::to_string(c + 1) + " failed: " + runs[c].failure);
   record.tables = {tables.combinations, tables.comparison};
-  writeJson(record, (dir / "compare.json").string());
+  return record;
+}
 
+/// The text of compare.md: model, study and reference, both tables, the warnings.
+std::string compareMarkdown(const CompareOptions& o, const Reference& reference, const ComparisonTables& tables,
+                            const std::vector<std::string>& warnings) {
   std::ostringstream md;
   md << "Model `" << o.run.model_path << "`";
   if (!o.run.study_path.empty()) md << ", study `" << o.run.study_path << "`";
@@ -140,9 +152,36 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
     writeMarkdown(t, md);
     md << "\n";
   }
-  for (const auto& w : record.warnings) md << "- warning: " << w << "\n";
-  std::ofstream((dir / "compare.md").string()) << md.str();
-  out << "\n" << md.str() << "\nResults written to " << o.output_dir
+  for (const auto& w : warnings) md << "- warning: " << w << "\n";
+  return md.str();
+}
+
+}  // namespace
+
+int runComparison(const Registry& registry, const CompareOptions& o, std::ostream& out, Progress& progress) {
+  checkReferenceOptions(o);
+  const StudySettings base = baseSettings(o.run);
+  const std::vector<Combination> combos =
+      combinations(o.axes, registry, [&base](const std::string& key) { return base.has(key) ? base.text(key, "") : ""; });
+  const Reference reference = chooseReference(o, combos);
+  checkCombinations(registry, o, combos);
+
+  out << "Whirl compare: " << o.run.model_path << ", " << combos.size() << " combinations; reference: "
+      << reference.description << "\n";
+  std::vector<RunOutcome> runs = runAll(registry, o, combos, progress);
+
+  ComparisonTables tables = compareRuns(o.axes, combos, runs, reference);
+  if (!o.only.empty()) keepOnly(tables.comparison.rows, o.only);
+  fs::create_directories(o.output_dir);
+  const fs::path dir(o.output_dir);
+  writeCsv(tables.comparison, (dir / "compare.csv").string());
+  writeCsv(tables.combinations, (dir / "combinations.csv").string());
+  const Results record = compareRecord(o, reference, tables, runs);
+  writeJson(record, (dir / "compare.json").string());
+
+  const std::string md = compareMarkdown(o, reference, tables, record.warnings);
+  std::ofstream((dir / "compare.md").string()) << md;
+  out << "\n" << md << "\nResults written to " << o.output_dir
       << "/ (compare.md, compare.csv, combinations.csv, compare.json; every run in runs/NN/)\n";
   return 0;
 }

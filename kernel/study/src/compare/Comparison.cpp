@@ -127,6 +127,131 @@ std::map<std::string, double> byId(const std::vector<ResultValue>& values) {
   return out;
 }
 
+/// Labels the unnumbered rows of every run (the reference combination's by ascending value,
+/// every other against the reference) and returns the reference values by quantity id.
+std::map<std::string, double> labelAgainstReference(std::vector<RunOutcome>& runs, const Reference& reference) {
+  std::map<std::string, double> ref = reference.exact;
+  if (reference.combination >= 0) {
+    labelRoots(runs[std::size_t(reference.combination)].values, nullptr);
+    ref = byId(runs[std::size_t(reference.combination)].values);
+  }
+  for (std::size_t c = 0; c < runs.size(); ++c)
+    if (int(c) != reference.combination) labelRoots(runs[c].values, &ref);
+  return ref;
+}
+
+/// The quantity ids in order of first appearance (the reference combination's first, if
+/// any); `table_of` receives the table of each.
+std::vector<std::string> quantityIds(const std::vector<RunOutcome>& runs, int reference,
+                                     std::map<std::string, std::string>& table_of) {
+  std::vector<std::size_t> order;
+  if (reference >= 0) order.push_back(std::size_t(reference));
+  for (std::size_t c = 0; c < runs.size(); ++c)
+    if (int(c) != reference) order.push_back(c);
+  std::vector<std::string> ids;
+  for (std::size_t c : order)
+    for (const auto& v : runs[c].values)
+      if (table_of.emplace(v.id(), v.table).second) ids.push_back(v.id());
+  return ids;
+}
+
+/// What every row of the comparison table reads.
+struct RowInputs {
+  const std::vector<Axis>& axes;
+  const std::vector<Combination>& combos;
+  const std::vector<RunOutcome>& runs;
+  const Reference& reference;
+  std::map<std::string, double> ref;                    ///< reference values by id
+  std::map<std::string, std::string> table_of;          ///< table of every quantity id
+  std::vector<std::map<std::string, double>> values;    ///< per combination: values by id
+  std::map<std::vector<int>, std::size_t> index_of;     ///< combination of every value index
+
+  /// The value of quantity `id` in combination c, if it produced one.
+  std::optional<double> valueOf(std::size_t c, const std::string& id) const {
+    const auto it = values[c].find(id);
+    if (it == values[c].end()) return std::nullopt;
+    return it->second;
+  }
+};
+
+/// Appends the combination's value of every axis ("-" where the axis does not apply).
+void axisValues(std::vector<Cell>& row, const Combination& combo, std::size_t axes) {
+  for (std::size_t a = 0; a < axes; ++a) {
+    const std::string* x = combo.value(a);
+    text(row, x ? *x : std::string("-"));
+  }
+}
+
+/// The observed convergence order of quantity `id` (difference `diff` from the reference
+/// value `refv`) in combination c along numeric axis a, from the combination one value
+/// coarser on that axis; blank without one or at machine level.
+double observedOrder(const RowInputs& in, std::size_t c, std::size_t a, const std::string& id, double refv,
+                     double diff) {
+  std::vector<int> prev = in.combos[c].value_index;
+  if (prev[a] <= 0) return kBlank;
+  --prev[a];
+  const auto it = in.index_of.find(prev);
+  if (it == in.index_of.end()) return kBlank;
+  const auto pv = in.valueOf(it->second, id);
+  const double e1 = pv ? std::fabs(*pv - refv) : 0.0, e2 = std::fabs(diff);
+  const double tiny = 1e-14 * std::fabs(refv);  // machine level: no order to observe
+  const double x1 = std::stod(in.axes[a].values[std::size_t(prev[a])]);
+  const double x2 = std::stod(in.axes[a].values[std::size_t(prev[a] + 1)]);
+  return pv && e1 > tiny && e2 > tiny ? std::log(e1 / e2) / std::fabs(std::log(x2 / x1)) : kBlank;
+}
+
+/// The comparison row of quantity `id` in combination c (its value v, the reference value
+/// refv; not both absent): axis values, value, reference, difference, relative difference,
+/// observed orders, status, run time and evaluations.
+std::vector<Cell> comparisonRow(const RowInputs& in, std::size_t c, const std::string& id,
+                                const std::optional<double>& v, const std::optional<double>& refv) {
+  const RunOutcome& run = in.runs[c];
+  std::vector<Cell> row;
+  text(row, id);
+  axisValues(row, in.combos[c], in.axes.size());
+  const double value = v ? *v : kBlank, reference = refv ? *refv : kBlank;
+  const double diff = value - reference;
+  number(row, value);
+  number(row, reference);
+  number(row, diff);
+  number(row, reference != 0.0 ? diff / std::fabs(reference) : kBlank);
+  for (std::size_t a = 0; a < in.axes.size(); ++a)
+    if (in.axes[a].numeric) number(row, refv && v ? observedOrder(in, c, a, id, reference, diff) : kBlank);
+  std::string status = int(c) == in.reference.combination ? "reference" : "ok";
+  if (!run.failure.empty()) status = "failed";
+  else if (!v) status = "missing";
+  else if (!refv) status = in.reference.combination >= 0 ? "extra" : "no exact value";
+  text(row, status);
+  number(row, run.failure.empty() ? run.seconds * 1e3 : kBlank);
+  const auto e = run.evaluations.find(in.table_of.at(id));
+  if (e != run.evaluations.end()) count(row, e->second);
+  else number(row, kBlank);
+  return row;
+}
+
+/// One row per combination: number, axis values, run time, evaluations, warnings and a note
+/// (the failure, else the first warning; "reference" first for the reference).
+Table combinationsTable(const std::vector<std::string>& keys, const std::vector<Combination>& combos,
+                        const std::vector<RunOutcome>& runs, int reference) {
+  Table k = makeTable(tables::combinations::spec(), Units(), {}, {{tables::combinations::Axis, keys}});
+  for (std::size_t c = 0; c < combos.size(); ++c) {
+    std::vector<Cell> row;
+    count(row, long(c + 1));
+    axisValues(row, combos[c], keys.size());
+    long evals = 0;
+    for (const auto& [name, n] : runs[c].evaluations) evals += n;
+    number(row, runs[c].failure.empty() ? runs[c].seconds * 1e3 : kBlank);
+    count(row, evals);
+    count(row, long(runs[c].warnings.size()));
+    std::string note = runs[c].failure.empty() ? "" : "failed: " + runs[c].failure;
+    if (note.empty() && !runs[c].warnings.empty()) note = runs[c].warnings.front();
+    if (int(c) == reference) note = "reference" + (note.empty() ? "" : "; " + note);
+    text(row, note);
+    k.rows.push_back(std::move(row));
+  }
+  return k;
+}
+
 }  // namespace
 
 std::map<std::string, double> readExactValues(const std::string& path) {
@@ -182,33 +307,16 @@ int namedReference(const std::vector<Combination>& combos, const std::vector<std
 
 ComparisonTables compareRuns(const std::vector<Axis>& axes, const std::vector<Combination>& combos,
                              std::vector<RunOutcome>& runs, const Reference& reference) {
-  std::map<std::string, double> ref = reference.exact;
-  if (reference.combination >= 0) {
-    labelRoots(runs[std::size_t(reference.combination)].values, nullptr);
-    ref = byId(runs[std::size_t(reference.combination)].values);
-  }
-  for (std::size_t c = 0; c < runs.size(); ++c)
-    if (int(c) != reference.combination) labelRoots(runs[c].values, &ref);
-
-  // quantities in order of first appearance (the reference first), with their table
-  std::vector<std::string> ids;
-  std::map<std::string, std::string> table_of;
-  std::vector<std::size_t> order;
-  if (reference.combination >= 0) order.push_back(std::size_t(reference.combination));
-  for (std::size_t c = 0; c < runs.size(); ++c)
-    if (int(c) != reference.combination) order.push_back(c);
-  for (std::size_t c : order)
-    for (const auto& v : runs[c].values)
-      if (table_of.emplace(v.id(), v.table).second) ids.push_back(v.id());
-  std::vector<std::map<std::string, double>> values;
-  for (const auto& r : runs) values.push_back(byId(r.values));
+  std::map<std::string, double> ref = labelAgainstReference(runs, reference);
+  RowInputs in{axes, combos, runs, reference, std::move(ref), {}, {}, {}};
+  const std::vector<std::string> ids = quantityIds(runs, reference.combination, in.table_of);
+  for (const auto& r : runs) in.values.push_back(byId(r.values));
 
   ComparisonTables out;
   for (const auto& [id, v] : reference.exact)
-    if (!table_of.count(id)) out.unused_exact.push_back(id);
+    if (!in.table_of.count(id)) out.unused_exact.push_back(id);
 
-  std::map<std::vector<int>, std::size_t> index_of;
-  for (std::size_t c = 0; c < combos.size(); ++c) index_of[combos[c].value_index] = c;
+  for (std::size_t c = 0; c < combos.size(); ++c) in.index_of[combos[c].value_index] = c;
 
   std::vector<std::string> keys, orders;
   for (const auto& a : axes) {
@@ -218,81 +326,15 @@ ComparisonTables compareRuns(const std::vector<Axis>& axes, const std::vector<Co
   Table& t = out.comparison;
   t = makeTable(tables::comparison::spec(), Units(), {{"reference", reference.description}},
                 {{tables::comparison::Axis, keys}, {tables::comparison::Order, orders}});
-
-  auto valueOf = [&](std::size_t c, const std::string& id) -> std::optional<double> {
-    const auto it = values[c].find(id);
-    if (it == values[c].end()) return std::nullopt;
-    return it->second;
-  };
   for (const auto& id : ids) {
-    const auto r = ref.find(id);
-    const bool has_ref = r != ref.end();
+    const auto r = in.ref.find(id);
+    const std::optional<double> refv = r != in.ref.end() ? std::optional<double>(r->second) : std::nullopt;
     for (std::size_t c = 0; c < combos.size(); ++c) {
-      const auto v = valueOf(c, id);
-      if (!v && !has_ref) continue;
-      std::vector<Cell> row;
-      text(row, id);
-      for (std::size_t a = 0; a < axes.size(); ++a) {
-        const std::string* x = combos[c].value(a);
-        text(row, x ? *x : std::string("-"));
-      }
-      const double value = v ? *v : kBlank, refv = has_ref ? r->second : kBlank;
-      const double diff = value - refv;
-      number(row, value);
-      number(row, refv);
-      number(row, diff);
-      number(row, refv != 0.0 ? diff / std::fabs(refv) : kBlank);
-      for (std::size_t a = 0; a < axes.size(); ++a) {
-        if (!axes[a].numeric) continue;
-        double p = kBlank;
-        std::vector<int> prev = combos[c].value_index;
-        if (prev[a] > 0 && has_ref && v) {
-          --prev[a];
-          const auto it = index_of.find(prev);
-          if (it != index_of.end()) {
-            const auto pv = valueOf(it->second, id);
-            const double e1 = pv ? std::fabs(*pv - refv) : 0.0, e2 = std::fabs(diff);
-            const double tiny = 1e-14 * std::fabs(refv);  // machine level: no order to observe
-            const double x1 = std::stod(axes[a].values[std::size_t(prev[a])]);
-            const double x2 = std::stod(axes[a].values[std::size_t(prev[a] + 1)]);
-            if (pv && e1 > tiny && e2 > tiny) p = std::log(e1 / e2) / std::fabs(std::log(x2 / x1));
-          }
-        }
-        number(row, p);
-      }
-      std::string status = int(c) == reference.combination ? "reference" : "ok";
-      if (!runs[c].failure.empty()) status = "failed";
-      else if (!v) status = "missing";
-      else if (!has_ref) status = reference.combination >= 0 ? "extra" : "no exact value";
-      text(row, status);
-      number(row, runs[c].failure.empty() ? runs[c].seconds * 1e3 : kBlank);
-      const auto e = runs[c].evaluations.find(table_of[id]);
-      if (e != runs[c].evaluations.end()) count(row, e->second);
-      else number(row, kBlank);
-      t.rows.push_back(std::move(row));
+      const auto v = in.valueOf(c, id);
+      if (v || refv) t.rows.push_back(comparisonRow(in, c, id, v, refv));
     }
   }
-
-  Table& k = out.combinations;
-  k = makeTable(tables::combinations::spec(), Units(), {}, {{tables::combinations::Axis, keys}});
-  for (std::size_t c = 0; c < combos.size(); ++c) {
-    std::vector<Cell> row;
-    count(row, long(c + 1));
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      const std::string* x = combos[c].value(a);
-      text(row, x ? *x : std::string("-"));
-    }
-    long evals = 0;
-    for (const auto& [name, n] : runs[c].evaluations) evals += n;
-    number(row, runs[c].failure.empty() ? runs[c].seconds * 1e3 : kBlank);
-    count(row, evals);
-    count(row, long(runs[c].warnings.size()));
-    std::string note = runs[c].failure.empty() ? "" : "failed: " + runs[c].failure;
-    if (note.empty() && !runs[c].warnings.empty()) note = runs[c].warnings.front();
-    if (int(c) == reference.combination) note = "reference" + (note.empty() ? "" : "; " + note);
-    text(row, note);
-    k.rows.push_back(std::move(row));
-  }
+  out.combinations = combinationsTable(keys, combos, runs, reference.combination);
   return out;
 }
 

@@ -112,6 +112,17 @@ class WHIRL_API LateralSystem {
   Matrix4d spanTransfer(const Span& s, const WhirlPoint& at, LateralWorkspace& ws) const;
   Matrix4d pointTransfer(int point, const WhirlPoint& at) const;
   void applyPointTransfer(int point, const WhirlPoint& at, Matrix4d& T) const;  ///< T <- P T
+  // construction steps, in this order
+  /// Splits every segment into the element's pieces: points, piece types, station points.
+  void splitSegments(double nu_max);
+  /// Point inertias: the element's end inertias of every segment, then the rigid bodies.
+  void addInertias();
+  /// Points that must be span ends: the rotor ends, bodies, supports, constraints, actions.
+  std::vector<bool> requiredNodes() const;
+  /// Cuts spans at the required nodes and wherever the accumulated phase would exceed the limit.
+  void cutSpans(const std::vector<bool>& must_be_node, double nu_max);
+  /// The degrees of freedom the constraints fix.
+  void fixConstrainedDofs();
 
   std::vector<double> point_z_;
   std::vector<int> station_point_;

@@ -93,6 +93,18 @@ class WHIRL_API TorsionalSystem {
   const ElementTransfer& element_;
   void pieceTransfers(double nu, TorsionalWorkspace& ws) const;
   Matrix2d spanTransfer(const Span& s, const TorsionalWorkspace& ws) const;
+  // construction steps, in this order
+  /// Splits every segment into the element's pieces: points, piece types, station points.
+  void splitSegments(double nu_max);
+  /// Points that must be span ends: the rotor ends, bodies, springs, twist constraints, torques.
+  std::vector<bool> requiredNodes() const;
+  /// Cuts spans at the required nodes and wherever the accumulated phase would exceed the limit.
+  void cutSpans(const std::vector<bool>& must_be_node, double nu_max);
+  /// Nodal inertias and springs, twist constraints, grounding and the bodies' polar inertia.
+  void addNodalTerms();
+  /// NumericalError if a span passes its clamped-clamped frequency below nu_max (a pole of its
+  /// dynamic stiffness, and a wrong root count: the element's pieces are too long).
+  void checkSpans(double nu_max) const;
 
   std::vector<double> point_z_;
   std::vector<int> station_point_;
