@@ -321,3 +321,52 @@ TEST(DeckCli, ReportLayoutGroupsHoldOnlyTheirOwnRows) {
   EXPECT_NE(one_part.out.find("converted to 1 Whirl model"), std::string::npos) << one_part.out;
   EXPECT_EQ(determinantRows(one_part.out), (std::vector<int>{11, 11})) << one_part.out;
 }
+
+TEST(DeckCli, Card7AngularStiffnessZeroMeansNoAngularRestraint) {
+  // Card 7 T5 = 0 (the shipped deck) with an angular Level I spring on Card 12: the static
+  // loads are those without angular restraint (no bearing moments; the two-bearing loads are
+  // statically determinate), as the report's Card 7 data alone set the load distribution. An
+  // angular T5 restrains the slopes: bearing moments appear and the loads move.
+  const std::string deck = slurp(tl("critical_speeds.deck"));
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = deck;
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+      s.replace(at, from.size(), to);
+    return s;
+  };
+  const std::string card12 = "  800000.0       0.0\n", card12_angular = "  800000.0  500000.0\n";
+  ASSERT_NE(deck.find(card12), std::string::npos);
+  const auto loads = [&](const std::string& text, const std::string& name) {
+    const fs::path d = scratch() / name;
+    fs::create_directories(d);
+    std::ofstream(d / "in.deck") << text;
+    const Result r = whirl("run " + (d / "in.deck").string() + " -o " + (d / "out").string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    return std::make_pair(column(d / "out" / "static_loads.csv", "load x"),
+                          column(d / "out" / "static_loads.csv", "moment x"));
+  };
+  const auto [load0, moment0] = loads(deck, "t5_plain");
+  const auto [load1, moment1] = loads(replaced(card12, card12_angular), "t5_card12_angular");
+  ASSERT_EQ(load0.size(), 2u);
+  ASSERT_EQ(load1.size(), 2u);
+  for (std::size_t b = 0; b < 2; ++b) {
+    EXPECT_NEAR(load1[b], load0[b], 1e-9 * load0[b]) << "bearing " << b;
+    EXPECT_EQ(moment1[b], 0.0) << "bearing " << b;
+  }
+  // the seed rotor's loads (docs/validation.md): 186.709 / 226.611 lbf
+  EXPECT_NEAR(load0[0], 186.709, 1e-3);
+  EXPECT_NEAR(load0[1], 226.611, 1e-3);
+  // Card 7 "    1    2       0.0       0.0       0.0       0.0       0.0       0.0": T5 (columns
+  // 51-70) set to 5e5 in-lb/rad in both planes restrains the slopes
+  std::string t5 = replaced(card12, card12_angular);
+  for (const char* b : {"    1    2", "    2   29"}) {
+    const std::string from = std::string(b) + "       0.0       0.0       0.0       0.0       0.0       0.0\n";
+    const std::size_t at = t5.find(from);
+    ASSERT_NE(at, std::string::npos) << b;
+    t5.replace(at, from.size(), std::string(b) + "       0.0       0.0       0.0       0.0  500000.0  500000.0\n");
+  }
+  const auto [load2, moment2] = loads(t5, "t5_given");
+  ASSERT_EQ(moment2.size(), 2u);
+  EXPECT_GT(std::abs(moment2[0]) + std::abs(moment2[1]), 1.0);
+  EXPECT_GT(std::abs(load2[0] - load0[0]), 1e-3);
+}

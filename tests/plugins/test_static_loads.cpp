@@ -39,6 +39,36 @@ TEST(StaticLoads, TwoBearingsWithOverhungDiskMatchHandStatics) {
   }
 }
 
+TEST(StaticLoads, AngularStaticStiffnessIsZeroUnlessGiven) {
+  // bearings with an angular dynamic stiffness and no static_k_theta: no angular restraint in
+  // the static solve (the report's Card 7 T5 = 0), so the loads are the hand statics and the
+  // bearings carry no moment; static_k_theta given: the slopes are restrained, moments appear.
+  RotorModel m = test::uniformShaft(1.2, 0.05, 4);
+  m.bodies.push_back(RigidBody{"disk", 4, 30.0, 0.2, 0.1, 0.05});
+  const auto angular = [](const std::string& name, int station) {
+    return BearingSpec{name, station, "linear", test::params({{"k", "1e8"}, {"k_theta", "1e7"}}), "test", {}, std::nullopt};
+  };
+  m.bearings = {angular("A", 1), angular("B", 3)};
+  const double g = m.units.gravitySI();
+  const double shaft = 7850.0 * kPi * 0.05 * 0.05 / 4 * g * 1.2, W = 30.0 * g, total = shaft + W;
+  const double cg = (shaft * 0.6 + W * 1.25) / total, RB = total * (cg - 0.3) / 0.6;
+  {
+    const auto brg = test::makeBearings(m);
+    const StaticLoadResult r = staticLoads(m, brg.view);
+    ASSERT_EQ(r.bearings.size(), 2u);
+    EXPECT_NEAR(r.bearings[0].load_x / (total - RB), 1.0, 1e-9);
+    EXPECT_NEAR(r.bearings[1].load_x / RB, 1.0, 1e-9);
+    EXPECT_EQ(r.bearings[0].moment_x, 0.0);
+    EXPECT_EQ(r.bearings[1].moment_x, 0.0);
+  }
+  for (auto& b : m.bearings) b.statics.k_theta = 1e7;
+  const auto brg = test::makeBearings(m);
+  const StaticLoadResult r = staticLoads(m, brg.view);
+  EXPECT_GT(std::abs(r.bearings[0].moment_x) + std::abs(r.bearings[1].moment_x), 1.0);
+  EXPECT_NEAR(r.bearings[0].load_x + r.bearings[1].load_x, total, 1e-9 * total);
+  EXPECT_GT(std::abs(r.bearings[1].load_x - RB), 1e-3 * RB);
+}
+
 TEST(StaticLoads, ThreeBearingContinuousBeamIsSolvedNotRefused) {
   // two equal spans l under uniform weight q on stiff supports: reactions 3/8, 10/8, 3/8 q l
   // (three-moment equation); with springs k the exact reactions follow from compatibility.

@@ -57,23 +57,23 @@ void addWeights(const RotorModel& model, StaticSystem& sys, StaticLoadResult& ou
 }
 
 /// Adds the bearings' static springs with their misalignments e (the spring force k (e - w)
-/// acts on the rotor). A bearing is evaluated at rest only for a stiffness its static data do
-/// not give (a fluid-film bearing cannot be evaluated at standstill).
+/// acts on the rotor). A bearing is evaluated at rest only for a lineal stiffness its static
+/// data do not give (a fluid-film bearing cannot be evaluated at standstill). The angular static
+/// stiffness is static_k_theta, 0 (no angular restraint) when not given: the report's Card 7
+/// T5, whose blank or 0 means no angular restraint (AFAPL-TR-78-6 Card 7; its sample's
+/// statics carry no bearing moments), whatever angular stiffness the dynamic bearing has.
 void addBearings(const RotorModel& model, const std::vector<const BearingImpedance*>& bearings, StaticSystem& sys) {
   sys.klin.assign(bearings.size(), 0.0);
   sys.kang.assign(bearings.size(), 0.0);
   for (std::size_t b = 0; b < bearings.size(); ++b) {
     const auto& spec = model.bearings[b];
     const BearingStatic& st = model.bearings[b].statics;
-    if (!st.k || !st.k_theta) {
+    if (st.k) sys.klin[b] = *st.k;
+    else {
       if (bearings[b] == nullptr) throw Error("staticLoads: bearing '" + spec.name + "' has no implementation");
-      const BearingCoefficients c = bearings[b]->coefficients(0.0, 0.0);
-      sys.klin[b] = st.k ? *st.k : c.K(0, 0);
-      sys.kang[b] = st.k_theta ? *st.k_theta : c.K_angular(0, 0);
-    } else {
-      sys.klin[b] = *st.k;
-      sys.kang[b] = *st.k_theta;
+      sys.klin[b] = bearings[b]->coefficients(0.0, 0.0).K(0, 0);
     }
+    sys.kang[b] = st.k_theta ? *st.k_theta : 0.0;
     if (!(sys.klin[b] > 0.0))
       throw InputError(spec.origin + ": bearing '" + spec.name +
                        "' has no static stiffness (its stiffness at rest is 0); give static_k");

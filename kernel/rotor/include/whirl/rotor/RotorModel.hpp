@@ -47,7 +47,7 @@ struct RigidBody {
 /// Static data of a bearing for the static load distribution (spec Sec. 11).
 struct BearingStatic {
   std::optional<double> k;        ///< static lineal stiffness [N/m]; unset: the model's Kxx at rest
-  std::optional<double> k_theta;  ///< static angular stiffness [N*m/rad]; unset: K_angular xx at rest
+  std::optional<double> k_theta;  ///< static angular stiffness [N*m/rad]; unset: 0, no angular restraint (Card 7 T5)
   double misalignment_x = 0.0;    ///< bearing offset along x (vertical) [m]
   double misalignment_y = 0.0;    ///< bearing offset along y [m]
 };
