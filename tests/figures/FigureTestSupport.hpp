@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,12 +59,12 @@ inline Result shell(const std::string& cmd) {
 
 inline std::string model(const std::string& name) { return std::string(WHIRL_SOURCE_DIR) + "/models/" + name + "/model.toml"; }
 
-/// Runs a bundled model (with an optional study text) once per test program, with --report.
-inline fs::path runWithReport(const std::string& name, const std::string& key, const std::string& study = "") {
+/// Runs a model file (with an optional study text) once per test program, with --report.
+inline fs::path runFileWithReport(const std::string& model_file, const std::string& key, const std::string& study = "") {
   static std::map<std::string, fs::path> done;
   if (done.count(key)) return done[key];
   const fs::path dir = scratch() / key;
-  std::string args = model(name) + " -o " + dir.string() + " --report";
+  std::string args = model_file + " -o " + dir.string() + " --report";
   if (!study.empty()) {
     const fs::path ini = scratch() / (key + ".ini");
     std::ofstream(ini) << study;
@@ -72,6 +73,11 @@ inline fs::path runWithReport(const std::string& name, const std::string& key, c
   const Result r = shell(std::string(WHIRL_EXE) + " run " + args);
   EXPECT_EQ(r.code, 0) << r.err << r.out;
   return done[key] = dir;
+}
+
+/// Runs a bundled model (models/NAME/model.toml) once per test program, with --report.
+inline fs::path runWithReport(const std::string& name, const std::string& key, const std::string& study = "") {
+  return runFileWithReport(model(name), key, study);
 }
 
 inline std::vector<std::string> fields(const std::string& line) {
@@ -173,5 +179,84 @@ inline void expectImages(const fs::path& dir, const std::string& name, const std
 }
 
 inline double absolute(double v) { return std::fabs(v); }
+
+/// A tick label of an SVG gnuplot drew: its text (tspans joined, "×10" + superscript as
+/// "×10^n") and its number.
+struct TickLabel {
+  std::string text;
+  double value;
+  double x, y;  ///< where it is drawn (SVG pixels)
+};
+
+/// The number a tick label shows ("0.0109", "-2"; "1.5×10" or "10" with a superscript
+/// exponent "-5"), or NaN.
+inline double tickValue(const std::vector<std::string>& parts) {
+  auto parse = [](const std::string& s, double& v) {
+    const auto b = s.find_first_not_of(' ');
+    if (b == std::string::npos) return false;
+    char* end = nullptr;
+    v = std::strtod(s.c_str() + b, &end);
+    return end != s.c_str() + b && *end == '\0';
+  };
+  double v = NAN, e = 0.0;
+  if (parts.empty()) return NAN;
+  std::string m = parts[0];
+  if (parts.size() >= 2 && parse(parts[1], e) && m.size() >= 2 && m.compare(m.size() - 2, 2, "10") == 0) {
+    m.erase(m.size() - 2);
+    const std::string times = "\xc3\x97";  // "×"
+    if (m.size() >= times.size() && m.compare(m.size() - times.size(), times.size(), times) == 0) m.erase(m.size() - times.size());
+    if (m.find_first_not_of(' ') == std::string::npos) m = "1";
+    return parse(m, v) ? v * std::pow(10.0, e) : NAN;
+  }
+  return parse(m, v) ? v : NAN;
+}
+
+/// The tick labels of one axis of a gnuplot SVG: 'x' (below the plot), 'y' (left), 'c' (the
+/// colour box, right). Numeric labels only (legend entries are not numbers), grouped by the
+/// line they are drawn on; the largest group is the axis.
+inline std::vector<TickLabel> tickLabels(const std::string& svg, char axis) {
+  static const std::regex group(
+      "<g transform=\"translate\\(([-0-9.]+),([-0-9.]+)\\)( rotate\\([^)]*\\))?\"[^>]*text-anchor=\"(\\w+)\">\\s*<text>(.*?)</text>");
+  static const std::regex tspan("<tspan[^>]*>([^<]*)</tspan>");
+  std::map<std::string, std::vector<TickLabel>> lines;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), group); it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    const std::string anchor = m[4], rotated = m[3];
+    const bool want = axis == 'y' ? anchor == "end" && rotated.empty()
+                    : axis == 'c' ? anchor == "start" && rotated.empty()
+                                  : anchor == "middle" || !rotated.empty();
+    if (!want) continue;
+    const std::string body = m[5];
+    std::vector<std::string> parts;
+    for (auto t = std::sregex_iterator(body.begin(), body.end(), tspan); t != std::sregex_iterator(); ++t)
+      parts.push_back((*t)[1]);
+    const double v = tickValue(parts);
+    if (!std::isfinite(v)) continue;
+    std::string text;
+    for (std::size_t i = 0; i < parts.size(); ++i) text += (i == 1 ? "^" : "") + parts[i];
+    const double x = std::stod(m[1]), y = std::stod(m[2]);
+    lines[axis == 'x' ? std::string(m[2]) : std::string(m[1])].push_back({text, v, x, y});
+  }
+  std::vector<TickLabel> best;
+  for (auto& [at, labels] : lines)
+    if (labels.size() > best.size()) best = labels;
+  return best;
+}
+
+/// Every label of the axis is a different text, the labels show increasing numbers along the
+/// axis (left to right, bottom to top), and there are at least `least` of them.
+inline void expectDistinctTicks(const std::string& svg, char axis, const std::string& what, std::size_t least = 3) {
+  auto labels = tickLabels(svg, axis);
+  std::string all;
+  for (const auto& l : labels) all += " '" + l.text + "'";
+  EXPECT_GE(labels.size(), least) << what << " " << axis << " axis:" << all;
+  std::sort(labels.begin(), labels.end(), [&](const TickLabel& a, const TickLabel& b) {
+    return axis == 'x' ? a.x < b.x : a.y > b.y;
+  });
+  for (std::size_t i = 1; i < labels.size(); ++i) {
+    EXPECT_NE(labels[i].text, labels[i - 1].text) << what << " " << axis << " axis repeats a label:" << all;
+    EXPECT_GT(labels[i].value, labels[i - 1].value) << what << " " << axis << " axis:" << all;
+  }
+}
 
 }  // namespace whirl_figures_test

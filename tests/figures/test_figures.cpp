@@ -4,6 +4,7 @@
 // Missing gnuplot: a clear message, exit status 1, and the CSV / JSON results still written.
 // (The report in headless Chromium: test_report_browser.cpp, labelled slow.)
 #include "FigureTestSupport.hpp"
+#include "whirl/report/Gnuplot.hpp"
 
 using namespace whirl_figures_test;
 namespace fs = std::filesystem;
@@ -14,6 +15,27 @@ const char* kCampbellStudy =
     "[analysis]\nrun = campbell\n[campbell]\nrpm_min = 0\nrpm_max = 30000\nspeeds = 25\nf_max_hz = 800\n"
     "orders = 1, 2\nmodes = 3\n";
 
+const char* kCampbellDampedStudy =
+    "[analysis]\nrun = campbell, damped_modes\n[campbell]\nrpm_min = 0\nrpm_max = 6000\n"
+    "speeds = 13\nf_max_hz = 60\nmodes = 2\n[damped_modes]\n"
+    "speeds_rpm = 0, 1500, 3000, 4500, 6000\nwindows_hz = 23, 35\nwhirl = both\n";
+
+// The sample rotor on its Table 9 bearings (models/tonnesen_lund/study5_damped_async.ini) at four
+// speeds: one mode in window 1; in window 2 the mode near 99 Hz drops below the window above
+// 4000 rpm (found at one speed only) while the one near 108 Hz is found at every speed.
+const char* kTonnesenStabilityStudy =
+    "[analysis]\nrun = damped_modes\n[damped_modes]\nspeeds_rpm = 4000, 6000, 8000, 10000\n"
+    "windows_hz = 60, 80, 99.3, 115\nmodes = 2\ncross_check = false\n"
+    "bearing.B1 = model=linear kxx=669560.0 bxx=924.12 kxy=453950.0 bxy=226.07 kyx=30312.0 byx=226.07 kyy=175310.0 "
+    "byy=151.77\n"
+    "bearing.B2 = model=linear kxx=899930.0 bxx=1157.2 kxy=569600.0 bxy=272.64 kyx=49946.0 byx=272.64 kyy=210970.0 "
+    "byy=161.24\n";
+
+fs::path tonnesenStability() {
+  return runFileWithReport(std::string(WHIRL_SOURCE_DIR) + "/models/tonnesen_lund/soft_mounted.toml", "stability_modes",
+                           kTonnesenStabilityStudy);
+}
+
 }  // namespace
 
 TEST(FigureTools, GnuplotAndChromiumAreInstalled) {
@@ -22,12 +44,30 @@ TEST(FigureTools, GnuplotAndChromiumAreInstalled) {
   EXPECT_EQ(shell("command -v chromium").code, 0) << "chromium is missing: run scripts/bootstrap.sh (chromium)";
 }
 
+/// True if a curve of campbell.csv of the crossing's whirl sense passes through the crossing:
+/// its value linearly interpolated at the crossing speed is within 2 % of the crossing frequency.
+bool crossingOnACurve(const Csv& c, const Csv& x, std::size_t r) {
+  const char sense = x.text(r, "whirl") == "forward" ? 'F' : 'B';
+  const double s = x.num(r, "speed [rpm]"), f = x.num(r, "frequency [Hz]");
+  for (std::size_t k = 1; k < c.header.size(); ++k) {
+    if (c.header[k][0] != sense) continue;
+    for (std::size_t i = 0; i + 1 < c.rows.size(); ++i) {
+      const double s0 = c.num(i, "speed [rpm]"), s1 = c.num(i + 1, "speed [rpm]");
+      if (s < s0 || s > s1 || c.rows[i][k].empty() || c.rows[i + 1][k].empty()) continue;
+      const double f0 = std::stod(c.rows[i][k]), f1 = std::stod(c.rows[i + 1][k]);
+      if (std::fabs(f0 + (f1 - f0) * (s - s0) / (s1 - s0) - f) <= 0.02 * f) return true;
+    }
+  }
+  return false;
+}
+
 TEST(Figures, CampbellCurvesOrderLinesAndCrossingsAreTheResults) {
   const fs::path d = runWithReport("tonnesen_lund", "campbell", kCampbellStudy);
-  expectImages(d, "campbell", {"speed [rpm]", "whirl frequency [Hz]", "forward 1", "backward 1", "critical speeds"});
+  expectImages(d, "campbell", {"speed [rpm]", "whirl frequency [Hz]", "forward 1", "backward 1", "forward whirl crossings",
+                               "backward whirl crossings"});
   const Csv c = readCsv(d / "campbell.csv");
   const auto b = readDat(d / "figures" / "campbell.dat");
-  ASSERT_EQ(b.size(), c.header.size() - 1 + 2 + 1) << "6 curves, 2 order lines, crossings";
+  ASSERT_EQ(b.size(), c.header.size() - 1 + 2 + 2) << "6 curves, 2 order lines, forward and backward crossings";
   for (std::size_t k = 1; k < c.header.size(); ++k) {
     // NaN cells (mode left the window) are gaps: compare only the finite ones
     const std::string h = c.header[k];
@@ -40,14 +80,39 @@ TEST(Figures, CampbellCurvesOrderLinesAndCrossingsAreTheResults) {
     for (std::size_t i = 0; i < line.x.size(); ++i) expectNear(line.y[i], o * line.x[i] / 60.0, "order line");
     EXPECT_LE(line.y.back(), 800.0 * (1 + 1e-12)) << "order line clipped to the frequency window";
   }
-  expectBlockIsCsv(b.back(), readCsv(d / "campbell_crossings.csv"), "speed [rpm]", "frequency [Hz]", every);
+  // issue 15 item 7: the crossings drawn are those of the drawn curves (modes = 3) inside the
+  // window; the table also holds the 1x backward crossing of the 4th mode (26379 rpm, 440 Hz)
+  const Csv x = readCsv(d / "campbell_crossings.csv");
+  std::size_t undrawn = 0;
+  for (std::size_t r = 0; r < x.rows.size(); ++r)
+    undrawn += x.num(r, "frequency [Hz]") <= 800.0 && !crossingOnACurve(c, x, r);
+  EXPECT_GE(undrawn, 1u) << "the run has a crossing of a mode not drawn inside the window";
+  for (const std::string whirl : {"forward", "backward"}) {
+    const Block& circles = b[c.header.size() + 1 + (whirl == "forward" ? 0 : 1)];
+    EXPECT_EQ(circles.title, whirl + " whirl crossings");
+    expectBlockIsCsv(circles, x, "speed [rpm]", "frequency [Hz]", [&](std::size_t r) {
+      return x.text(r, "whirl") == whirl && x.num(r, "frequency [Hz]") <= 800.0 && crossingOnACurve(c, x, r);
+    });
+  }
+  // labels: the 1x forward crossings (critical speeds) in rpm; no backward crossing labelled
+  const std::string gp = slurp(d / "figures" / "campbell.gp");
+  std::size_t labels = 0;
+  for (std::size_t p = gp.find("set label '"); p != std::string::npos; p = gp.find("set label '", p + 1)) ++labels;
+  std::size_t critical = 0;
+  for (std::size_t r = 0; r < x.rows.size(); ++r) {
+    if (x.num(r, "order [-]") != 1.0 || x.num(r, "frequency [Hz]") > 800.0 || !crossingOnACurve(c, x, r)) continue;
+    char rpm[32];
+    std::snprintf(rpm, sizeof rpm, "set label '%.5g rpm'", x.num(r, "speed [rpm]"));
+    const bool forward = x.text(r, "whirl") == "forward";
+    critical += forward;
+    EXPECT_EQ(gp.find(rpm) != std::string::npos, forward) << rpm << (forward ? " missing" : " labels a backward crossing");
+  }
+  EXPECT_EQ(labels, critical) << "one label per 1x forward crossing";
+  EXPECT_EQ(critical, 3u) << "modes 1, 2, 3 cross the 1x line in forward whirl";
 }
 
 TEST(Figures, CampbellColoursTheDampedModesOfTheRunByDampingRatio) {
-  const fs::path d = runWithReport("jeffcott_damped", "campbell_damped",
-                                   "[analysis]\nrun = campbell, damped_modes\n[campbell]\nrpm_min = 0\nrpm_max = 6000\n"
-                                   "speeds = 13\nf_max_hz = 60\nmodes = 2\n[damped_modes]\n"
-                                   "speeds_rpm = 0, 1500, 3000, 4500, 6000\nwindows_hz = 23, 35\nwhirl = both\n");
+  const fs::path d = runWithReport("jeffcott_damped", "campbell_damped", kCampbellDampedStudy);
   expectImages(d, "campbell", {"damping ratio zeta [-]"});
   const Csv c = readCsv(d / "damped_modes.csv");
   const auto b = readDat(d / "figures" / "campbell.dat");
@@ -57,6 +122,19 @@ TEST(Figures, CampbellColoursTheDampedModesOfTheRunByDampingRatio) {
   ASSERT_EQ(dots.z.size(), c.rows.size());
   for (std::size_t r = 0; r < c.rows.size(); ++r) expectNear(dots.z[r], c.num(r, "zeta [-]"), "colour = zeta");
   EXPECT_NE(slurp(d / "figures" / "campbell.gp").find("using 1:2:3 with points pt 7 ps 1.6 palette"), std::string::npos);
+  // issue 15 item 7: the colour box and the legend beside it left the plot a third of the
+  // figure's width; the speed axis (0 to 6000 rpm, its first and last tick labels) spans at
+  // least 60 % of it now
+  const std::string svg = slurp(d / "figures" / "campbell.svg");
+  const auto ticks = tickLabels(svg, 'x');
+  ASSERT_GE(ticks.size(), 2u);
+  double lo = ticks.front().x, hi = lo;
+  for (const auto& t : ticks) lo = std::min(lo, t.x), hi = std::max(hi, t.x);
+  const auto v = svg.find("viewBox=\"0 0 ");
+  ASSERT_NE(v, std::string::npos);
+  const double width = std::strtod(svg.c_str() + v + 13, nullptr);
+  EXPECT_GE(hi - lo, 0.6 * width) << "plot width " << hi - lo << " of " << width;
+  expectDistinctTicks(svg, 'c', "campbell colour box");
 }
 
 TEST(Figures, ModeShapesPassThroughTheStationResultsAndMarkTheSupports) {
@@ -64,30 +142,69 @@ TEST(Figures, ModeShapesPassThroughTheStationResultsAndMarkTheSupports) {
   expectImages(d, "mode_shapes_1", {"z [in]", "F1", "disks"});
   expectImages(d, "critical_speed_shapes", {"z [in]"});
   const Csv c = readCsv(d / "mode_shapes.csv");
-  const auto b = readDat(d / "figures" / "mode_shapes_1.dat");
-  // blocks: (curve, station points) per whirl and mode at the first speed, then the disks
-  std::vector<std::pair<std::string, std::string>> modes;
+  // issue 15 item 6: a backward mode with the frequency and station values of the forward mode
+  // of the same number (at 0 rpm; to 1e-9 here) is drawn once, not as a second identical curve
+  auto rowsOf = [&](double speed, const std::string& whirl, const std::string& mode) {
+    std::vector<std::size_t> r;
+    for (std::size_t i = 0; i < c.rows.size(); ++i)
+      if (c.num(i, "speed [rpm]") == speed && c.text(i, "whirl") == whirl && c.text(i, "mode") == mode) r.push_back(i);
+    return r;
+  };
+  auto difference = [&](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) {
+    if (a.size() != b.size() || a.empty()) return 1.0;
+    double most = std::fabs(c.num(a[0], "frequency [Hz]") / c.num(b[0], "frequency [Hz]") - 1.0);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (const char* h : {"deflection [-]", "slope [rad/in]"})
+        most = std::max(most, std::fabs(c.num(a[i], h) - c.num(b[i], h)));
+    return most;
+  };
+  std::vector<double> speeds;
   for (std::size_t r = 0; r < c.rows.size(); ++r)
-    if (c.num(r, "speed [rpm]") == c.num(0, "speed [rpm]")) {
+    if (std::find(speeds.begin(), speeds.end(), c.num(r, "speed [rpm]")) == speeds.end()) speeds.push_back(c.num(r, "speed [rpm]"));
+  ASSERT_GE(speeds.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    // blocks: (curve, station points) per distinct shape at the speed, then the disks
+    const std::string name = "mode_shapes_" + std::to_string(k + 1);
+    const auto b = readDat(d / "figures" / (name + ".dat"));
+    std::vector<std::pair<std::string, std::string>> modes;  // (whirl, mode) of each curve drawn
+    std::vector<std::string> titles;
+    for (std::size_t r = 0; r < c.rows.size(); ++r) {
+      if (c.num(r, "speed [rpm]") != speeds[k]) continue;
       const auto m = std::make_pair(c.text(r, "whirl"), c.text(r, "mode"));
-      if (std::find(modes.begin(), modes.end(), m) == modes.end()) modes.push_back(m);
+      if (std::find(modes.begin(), modes.end(), m) != modes.end()) continue;
+      const double twin = difference(rowsOf(speeds[k], m.first, m.second), rowsOf(speeds[k], "forward", m.second));
+      if (m.first == "backward" && twin <= 1e-9) {  // the forward curve stands for both
+        const auto f = std::find(modes.begin(), modes.end(), std::make_pair(std::string("forward"), m.second));
+        ASSERT_NE(f, modes.end());
+        titles[std::size_t(f - modes.begin())] = "F" + m.second + " = B" + m.second;
+        continue;
+      }
+      if (m.first == "backward") {
+        EXPECT_GT(twin, 1e-3) << name << ": B" << m.second << " differs visibly from F" << m.second;
+      }
+      modes.push_back(m);
+      titles.push_back((m.first == "forward" ? "F" : "B") + m.second);
     }
-  ASSERT_EQ(b.size(), 2 * modes.size() + 1);
-  for (std::size_t i = 0; i < modes.size(); ++i) {
-    auto keep = [&](std::size_t r) {
-      return c.num(r, "speed [rpm]") == c.num(0, "speed [rpm]") && c.text(r, "whirl") == modes[i].first &&
-             c.text(r, "mode") == modes[i].second;
-    };
-    expectBlockIsCsv(b[2 * i + 1], c, "z [in]", "deflection [-]", keep);
-    // the drawn curve goes through every station value (16 segments per station interval)
-    const Block& curve = b[2 * i];
-    const Block& st = b[2 * i + 1];
-    for (std::size_t s = 0; s < st.x.size(); ++s) {
-      expectNear(curve.x[16 * s], st.x[s], "curve at station z");
-      expectNear(curve.y[16 * s], st.y[s], "curve at station deflection");
+    ASSERT_EQ(b.size(), 2 * modes.size() + 1) << name;
+    EXPECT_EQ(modes.size(), k == 0 ? 2u : 4u) << name << (k == 0 ? ": 0 rpm, F = B" : ": gyroscopic, F and B differ");
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+      auto keep = [&](std::size_t r) {
+        return c.num(r, "speed [rpm]") == speeds[k] && c.text(r, "whirl") == modes[i].first && c.text(r, "mode") == modes[i].second;
+      };
+      expectBlockIsCsv(b[2 * i + 1], c, "z [in]", "deflection [-]", keep);
+      EXPECT_EQ(b[2 * i].title.substr(0, titles[i].size() + 1), titles[i] + " ") << name;
+      EXPECT_EQ(b[2 * i].title.find("both whirl senses") != std::string::npos, titles[i].find('=') != std::string::npos)
+          << b[2 * i].title;
+      // the drawn curve goes through every station value (16 segments per station interval)
+      const Block& curve = b[2 * i];
+      const Block& st = b[2 * i + 1];
+      for (std::size_t s = 0; s < st.x.size(); ++s) {
+        expectNear(curve.x[16 * s], st.x[s], "curve at station z");
+        expectNear(curve.y[16 * s], st.y[s], "curve at station deflection");
+      }
     }
+    expectNear(b.back().x.front(), 28.0, "the disk at station 3 (z = 28 in)");
   }
-  expectNear(b.back().x.front(), 28.0, "the disk at station 3 (z = 28 in)");
   const std::string gp = slurp(d / "figures" / "mode_shapes_1.gp");
   EXPECT_NE(gp.find("set arrow from 0, graph 0"), std::string::npos) << "support at station 1";
   EXPECT_NE(gp.find("set arrow from 20, graph 0"), std::string::npos) << "support at station 2";
@@ -353,4 +470,198 @@ TEST(Report, WeightsAndMassesUseTheModelsGravity) {
   };
   EXPECT_NEAR(shown(html, "total mass "), total, 1e-4 * total) << "HTML";
   EXPECT_NEAR(shown(r.out, "total mass "), total, 1e-4 * total) << "text report";
+}
+
+TEST(Figures, TickLabelsTellEveryTickApartOnAnyRange) {
+  // issue 15 item 4: gnuplot's default label format ('% h', 6 digits) repeated labels on narrow
+  // ranges (nine y labels "0.0109772" on the Jeffcott rotor's damping ratio, constant but for
+  // round-off in the 15th digit) and labelled no tick on a log axis inside one decade
+  struct Case {
+    std::string name;
+    std::vector<double> x, y;
+    bool log = false;
+  };
+  const std::vector<Case> cases = {
+      {"ticks_round_off", {0, 3000}, {0.010977186407162906, 0.010977186407177509}},
+      {"ticks_narrow", {0, 1}, {0.008, 0.008 + 2e-8}},  // 2.5e-6 of the value: 7 digits needed
+      {"ticks_issue_range", {0, 1, 2}, {0.007988, 0.00801, 0.008012}},
+      {"ticks_offset", {0, 1}, {1e6 + 0.5, 1e6 + 3.5}},
+      {"ticks_negative", {-3e-5, 2e-5}, {-1.00001, -1.00003}},
+      {"ticks_tiny", {0, 1}, {3e-7, 9e-6}},
+      {"ticks_log_one_decade", {20, 30}, {2.1e-5, 2.9e-5}, true},
+      {"ticks_log_two_decades", {5, 600}, {1e-3, 5e2}, true},
+  };
+  const fs::path dir = scratch() / "ticks";
+  whirl::report::GnuplotOptions options;
+  options.png = false;
+  for (const auto& c : cases) {
+    whirl::Figure f;
+    f.name = c.name;
+    f.title = c.name;
+    f.xlabel = "x [-]";
+    f.ylabel = "y [-]";
+    f.logx = f.logy = c.log;
+    f.series.push_back(whirl::Series{"data", c.x, c.y, "linespoints", {}});
+    whirl::report::renderFigure(f, dir.string(), options);
+    const std::string svg = slurp(dir / (c.name + ".svg"));
+    expectDistinctTicks(svg, 'x', c.name);
+    expectDistinctTicks(svg, 'y', c.name);
+    // the labelled ticks span the data
+    const auto y = tickLabels(svg, 'y');
+    ASSERT_FALSE(y.empty()) << c.name;
+    const auto [lo, hi] = std::minmax_element(c.y.begin(), c.y.end());
+    double ylo = y.front().value, yhi = y.front().value;
+    for (const auto& l : y) ylo = std::min(ylo, l.value), yhi = std::max(yhi, l.value);
+    EXPECT_LE(ylo, *hi) << c.name;
+    EXPECT_GE(yhi, *lo) << c.name;
+  }
+  // the figures of a run: the Jeffcott rotor's damping ratio, the colour box of the Campbell diagram
+  const fs::path d = runWithReport("jeffcott_damped", "jeffcott_damped");
+  expectDistinctTicks(slurp(d / "figures" / "stability_damping_ratio.svg"), 'y', "stability_damping_ratio");
+  expectDistinctTicks(slurp(d / "figures" / "stability_log_decrement.svg"), 'y', "stability_log_decrement");
+}
+
+TEST(Figures, AGapInASeriesIsOneBlankLineOfItsDataBlock) {
+  // two blank lines end a data block for gnuplot's `index`: a run of missing points written as
+  // several blank lines made every later series be read from the wrong block
+  whirl::Figure f;
+  f.name = "gaps";
+  f.title = "gaps";
+  f.series.push_back(whirl::Series{"with gaps", {0, 1, 2, 3, 4, 5}, {1, NAN, NAN, 2, 3, NAN}, "lines", {}});
+  f.series.push_back(whirl::Series{"after", {0, 1}, {3, 4}, "lines", {}});
+  whirl::report::GnuplotOptions options;
+  options.png = false;
+  const fs::path dir = scratch() / "gaps";
+  whirl::report::renderFigure(f, dir.string(), options);
+  EXPECT_EQ(slurp(dir / "gaps.dat"), "# series 0: with gaps\n0 1\n\n3 2\n4 3\n\n\n# series 1: after\n0 3\n1 4\n\n\n");
+}
+
+TEST(Figures, StabilityDrawsOneCurvePerModeFollowedAcrossSpeeds) {
+  // issue 15 item 16: all rows of a window and whirl were one line, zigzagging between its modes
+  const fs::path d = tonnesenStability();
+  const Csv c = readCsv(d / "damped_modes.csv");
+  auto group = [&](std::size_t r) { return c.text(r, "window") + "," + c.text(r, "whirl"); };
+  // the curves a reader expects: per window and whirl, the most modes found at one speed
+  std::map<std::string, std::map<double, int>> found;
+  for (std::size_t r = 0; r < c.rows.size(); ++r) ++found[group(r)][c.num(r, "speed [rpm]")];
+  std::size_t curves = 0;
+  for (const auto& [g, per_speed] : found) {
+    int most = 0;
+    for (const auto& [s, n] : per_speed) most = std::max(most, n);
+    curves += std::size_t(most);
+  }
+  ASSERT_EQ(curves, 3u) << "window 1: one mode; window 2: two";
+  for (const auto& [figure, value] : {std::pair<std::string, std::string>{"stability_damping_ratio", "zeta [-]"},
+                                      {"stability_log_decrement", "log decrement [-]"}}) {
+    const auto b = readDat(d / "figures" / (figure + ".dat"));
+    const std::string gp = slurp(d / "figures" / (figure + ".gp"));
+    ASSERT_EQ(b.size(), curves) << figure << ": one curve per mode";
+    std::vector<int> used(c.rows.size(), 0);
+    std::size_t singles = 0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      // each point is one row of the table (speed and value, to the CSV's 17 digits)
+      std::vector<std::size_t> rows;
+      for (std::size_t i = 0; i < b[k].x.size(); ++i) {
+        std::vector<std::size_t> match;
+        for (std::size_t r = 0; r < c.rows.size(); ++r)
+          if (std::fabs(c.num(r, "speed [rpm]") - b[k].x[i]) <= kSame * std::max(1.0, b[k].x[i]) &&
+              std::fabs(c.num(r, value) - b[k].y[i]) <= kSame * std::fabs(c.num(r, value)))
+            match.push_back(r);
+        ASSERT_EQ(match.size(), 1u) << figure << " '" << b[k].title << "' point " << i << " is no single row";
+        rows.push_back(match[0]);
+        ++used[match[0]];
+      }
+      for (std::size_t i = 1; i < rows.size(); ++i) {
+        EXPECT_EQ(group(rows[i]), group(rows[0])) << b[k].title << ": one window and whirl";
+        EXPECT_GT(c.num(rows[i], "speed [rpm]"), c.num(rows[i - 1], "speed [rpm]")) << b[k].title;
+        // followed by nearest frequency: no other mode of the group at this speed is nearer
+        const double f0 = c.num(rows[i - 1], "frequency [Hz]"), f1 = c.num(rows[i], "frequency [Hz]");
+        for (std::size_t r = 0; r < c.rows.size(); ++r)
+          if (r != rows[i] && group(r) == group(rows[0]) && c.num(r, "speed [rpm]") == c.num(rows[i], "speed [rpm]")) {
+            EXPECT_LT(std::fabs(f1 - f0), std::fabs(c.num(r, "frequency [Hz]") - f0)) << b[k].title;
+          }
+      }
+      EXPECT_NE(b[k].title.find("window " + c.text(rows[0], "window") + ", " + c.text(rows[0], "whirl") + ", mode "),
+                std::string::npos)
+          << b[k].title;
+      if (rows.size() == 1) {  // a mode found once is a marker, not an invisible one-point line
+        ++singles;
+        EXPECT_NE(gp.find("index " + std::to_string(k) + " using 1:2 with points"), std::string::npos) << b[k].title;
+        EXPECT_EQ(c.num(rows[0], "speed [rpm]"), 4000.0);
+      }
+    }
+    EXPECT_EQ(singles, 1u) << "the mode near 99 Hz is in window 2 at 4000 rpm only";
+    for (std::size_t r = 0; r < c.rows.size(); ++r) EXPECT_EQ(used[r], 1) << figure << ": row " << r + 2 << " drawn once";
+  }
+}
+
+/// The damped-mode orbit figures of a run: one per mode at the highest speed, the orbits of its
+/// action stations (deflection) with the whirl sense of each in the legend and an arrowhead.
+void expectOrbitFiguresPerMode(const fs::path& d, std::size_t expected_modes) {
+  const Csv sh = readCsv(d / "damped_modes_shapes.csv");
+  const Csv dm = readCsv(d / "damped_modes.csv");
+  double top = 0.0;
+  for (std::size_t r = 0; r < dm.rows.size(); ++r) top = std::max(top, dm.num(r, "speed [rpm]"));
+  std::vector<std::size_t> modes;  // damped_modes rows at the highest speed
+  for (std::size_t r = 0; r < dm.rows.size(); ++r)
+    if (dm.num(r, "speed [rpm]") == top) modes.push_back(r);
+  ASSERT_EQ(modes.size(), expected_modes);
+  // the shapes table lists the modes in the order of damped_modes, each action DOF once
+  std::vector<std::vector<std::size_t>> blocks;
+  std::vector<std::string> seen;
+  for (std::size_t r = 0; r < sh.rows.size(); ++r) {
+    const std::string at = sh.text(r, "station") + sh.text(r, "dof");
+    if (blocks.empty() || std::find(seen.begin(), seen.end(), at) != seen.end() ||
+        sh.text(r, "speed [rpm]") != sh.text(blocks.back().front(), "speed [rpm]")) {
+      blocks.emplace_back();
+      seen.clear();
+    }
+    blocks.back().push_back(r);
+    seen.push_back(at);
+  }
+  ASSERT_EQ(blocks.size(), dm.rows.size());
+  EXPECT_FALSE(fs::exists(d / "figures" / ("damped_modes_orbits_" + std::to_string(modes.size() + 1) + ".svg")));
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    const std::string name = modes.size() == 1 ? "damped_modes_orbits" : "damped_modes_orbits_" + std::to_string(k + 1);
+    const std::string svg = slurp(d / "figures" / (name + ".svg"));
+    char rpm[32];
+    std::snprintf(rpm, sizeof rpm, "%.5g rpm", top);
+    EXPECT_NE(svg.find(rpm), std::string::npos) << name << ": the speed in the title";
+    EXPECT_NE(svg.find(dm.text(modes[k], "whirl")), std::string::npos) << name << ": the mode's whirl in the title";
+    const auto b = readDat(d / "figures" / (name + ".dat"));
+    const std::string gp = slurp(d / "figures" / (name + ".gp"));
+    std::vector<std::size_t> orbits;
+    for (std::size_t r : blocks[modes[k]])
+      if (sh.text(r, "dof") == "deflection") orbits.push_back(r);
+    ASSERT_EQ(b.size(), orbits.size()) << name << ": one orbit per action station";
+    std::size_t arrows = 0;
+    for (std::size_t p = gp.find("head filled"); p != std::string::npos; p = gp.find("head filled", p + 1)) ++arrows;
+    std::size_t senses = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const double major = sh.num(orbits[i], "major [-]"), minor = sh.num(orbits[i], "minor [-]");
+      double rmax = 0.0, rmin = 1e300, area = 0.0;
+      for (std::size_t j = 0; j < b[i].x.size(); ++j) {
+        rmax = std::max(rmax, std::hypot(b[i].x[j], b[i].y[j]));
+        rmin = std::min(rmin, std::hypot(b[i].x[j], b[i].y[j]));
+        if (j + 1 < b[i].x.size()) area += 0.5 * (b[i].x[j] * b[i].y[j + 1] - b[i].x[j + 1] * b[i].y[j]);
+      }
+      EXPECT_NEAR(rmax, major, 1e-12 * major) << name << " " << b[i].title;
+      EXPECT_NEAR(rmin, std::fabs(minor), 1e-12 * major) << name << " " << b[i].title;
+      // the signed area (counter-clockwise: forward) of the 96-sided polygon is pi a b to 1e-3
+      EXPECT_NEAR(area / M_PI, major * minor, 1e-3 * major * major) << name << " " << b[i].title;
+      EXPECT_EQ(b[i].title, "station " + sh.text(orbits[i], "station") + ", " + (minor > 0 ? "forward" : "backward"));
+      senses += minor != 0.0;
+    }
+    EXPECT_EQ(arrows, senses) << name << ": an arrowhead on every orbit that is not a line";
+  }
+}
+
+TEST(Figures, DampedModeOrbitsArePerModeAtOneSpeedWithTheirWhirlSense) {
+  // issue 15 item 5: one figure drew every mode at every speed (30 identical normalised circles
+  // for the Jeffcott rotor at five speeds, forward and backward) with a legend wider than the plot
+  const fs::path d = runWithReport("jeffcott_damped", "campbell_damped", kCampbellDampedStudy);
+  expectOrbitFiguresPerMode(d, 2);  // 6000 rpm: forward and backward
+  EXPECT_FALSE(fs::exists(d / "figures" / "damped_modes_orbits.svg")) << "no figure of every mode";
+  // anisotropic bearings: ellipses, each with its own sense
+  expectOrbitFiguresPerMode(tonnesenStability(), 2);  // 10000 rpm: one mode in each window
 }

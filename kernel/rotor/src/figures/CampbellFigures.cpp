@@ -1,6 +1,8 @@
 // Campbell diagram: forward (solid) and backward (dashed) whirl curves, the requested order
-// lines and their exact crossings (critical speeds), from the campbell and campbell_crossings
-// tables; the damped modes of the same run as dots coloured by damping ratio.
+// lines and the exact crossings of the drawn curves with them (forward: circles, the 1x ones
+// labelled as critical speeds; backward: triangles), from the campbell and campbell_crossings
+// tables; the damped modes of the same run as dots coloured by damping ratio. The legend is
+// above the plot so that the colour box alone takes width from it.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -13,17 +15,6 @@ namespace whirl::rotor_figures {
 
 namespace {
 
-/// The table of `spec` with the same instance label as `t` (nullptr if none).
-const Table* sameInstance(const Results& r, const TableSpecPtr& spec, const Table& t) {
-  const auto at = t.name.find('@');
-  const std::string label = at == std::string::npos ? "" : t.name.substr(at);
-  for (const Table* x : r.tablesOf(spec)) {
-    const auto xa = x->name.find('@');
-    if ((xa == std::string::npos ? "" : x->name.substr(xa)) == label) return x;
-  }
-  return nullptr;
-}
-
 /// A list setting of the analysis instance that made `t` ([NAME@LABEL] over [NAME]).
 std::vector<double> instanceSetting(const Results& r, const std::string& base, const Table& t, const std::string& key,
                                     const std::vector<double>& fallback) {
@@ -33,6 +24,25 @@ std::vector<double> instanceSetting(const Results& r, const std::string& base, c
   return settingList(r, base + "." + key, fallback);
 }
 
+/// True if a curve of the Campbell table with whirl sense `sense` ('F', 'B') crosses the order
+/// line `order` near `speed`: between two grid speeds its chord crosses the line at a speed
+/// within one grid interval of `speed`.
+bool onDrawnCurve(const Table& t, int sp, char sense, double order, double speed) {
+  for (int col : t.columns_of(tables::campbell::Curve)) {
+    const std::string& n = t.columns[std::size_t(col)].name;
+    if (n.empty() || n[0] != sense) continue;
+    for (std::size_t k = 0; k + 1 < t.rows.size(); ++k) {
+      const double x0 = number(t.rows[k][std::size_t(sp)]), x1 = number(t.rows[k + 1][std::size_t(sp)]);
+      const double g0 = number(t.rows[k][std::size_t(col)]) - order * x0 / 60.0,
+                   g1 = number(t.rows[k + 1][std::size_t(col)]) - order * x1 / 60.0;
+      if (!std::isfinite(g0) || !std::isfinite(g1) || g0 * g1 > 0.0 || g0 == g1) continue;
+      const double at = x0 + (x1 - x0) * g0 / (g0 - g1);
+      if (std::fabs(at - speed) <= std::fabs(x1 - x0)) return true;
+    }
+  }
+  return false;
+}
+
 Figure campbell(const FigureInput& in, const Table& t) {
   Figure f;
   f.name = figureName("campbell", t);
@@ -40,7 +50,11 @@ Figure campbell(const FigureInput& in, const Table& t) {
   f.xlabel = "speed [rpm]";
   f.ylabel = "whirl frequency [Hz]";
   f.caption = "Whirl frequencies versus speed, forward whirl solid and backward whirl dashed (same colour: same "
-              "mode number); order lines dotted/dashed in grey; circles: exact order-line crossings (labelled: the 1x critical speeds).";
+              "mode number); order lines dotted/dashed in grey; circles: exact crossings of the forward whirl curves "
+              "with the order lines, the 1x ones (the critical speeds of unbalance) labelled in rpm; grey triangles: "
+              "backward whirl crossings (excited by unbalance only through anisotropic supports; not labelled). "
+              "Only the crossings of the curves drawn are marked.";
+  f.commands.push_back("set key outside top center horizontal box opaque font ',11'");
   const int sp = requireColumn(t, tables::campbell::Speed);
   const auto rows = allRows(t);
   const auto speed = columnValues(t, sp, rows);
@@ -66,11 +80,27 @@ Figure campbell(const FigureInput& in, const Table& t) {
   }
   if (const Table* x = sameInstance(in.results, tables::campbell_crossings::spec(), t); x && !x->rows.empty()) {
     using namespace tables::campbell_crossings;
-    const int xs = requireColumn(*x, Speed), xf = requireColumn(*x, Frequency), xo = requireColumn(*x, Order);
-    f.series.push_back(tableSeries("critical speeds", *x, xs, xf, allRows(*x), "points pt 6 ps 1.6 lw 2 lc rgb 'black'"));
+    const int xs = requireColumn(*x, Speed), xf = requireColumn(*x, Frequency), xo = requireColumn(*x, Order),
+              xw = requireColumn(*x, Whirl);
+    // a crossing is drawn where a drawn curve crosses its order line (the table also holds the
+    // crossings of modes beyond `modes`, and above the frequency window)
+    std::vector<std::size_t> forward, backward;
     for (std::size_t r = 0; r < x->rows.size(); ++r) {
+      const double s = number(x->rows[r][std::size_t(xs)]), fr = number(x->rows[r][std::size_t(xf)]),
+                   order = number(x->rows[r][std::size_t(xo)]);
+      const std::string whirl = text(x->rows[r][std::size_t(xw)]);
+      if (!(fr <= fmax) || (whirl != "forward" && whirl != "backward")) continue;
+      if (!onDrawnCurve(t, sp, whirl == "forward" ? 'F' : 'B', order, s)) continue;
+      (whirl == "forward" ? forward : backward).push_back(r);
+    }
+    if (!forward.empty())
+      f.series.push_back(tableSeries("forward whirl crossings", *x, xs, xf, forward, "points pt 6 ps 1.6 lw 2 lc rgb 'black'"));
+    if (!backward.empty())
+      f.series.push_back(
+          tableSeries("backward whirl crossings", *x, xs, xf, backward, "points pt 8 ps 1.4 lw 1.5 lc rgb '#707070'"));
+    for (std::size_t r : forward) {  // label the 1x forward crossings: the critical speeds of unbalance
+      if (number(x->rows[r][std::size_t(xo)]) != 1.0) continue;
       const double s = number(x->rows[r][std::size_t(xs)]), fr = number(x->rows[r][std::size_t(xf)]);
-      if (number(x->rows[r][std::size_t(xo)]) != 1.0 || fr > fmax) continue;  // label the 1x critical speeds only
       f.commands.push_back("set label '" + shortNumber(s, 5) + " rpm' at " + shortNumber(s, 10) + "," +
                            shortNumber(fr, 10) + " offset 0.6,-0.9 font ',9' tc rgb '#404040'");
     }
@@ -87,7 +117,6 @@ Figure campbell(const FigureInput& in, const Table& t) {
     const auto [zlo, zhi] = std::minmax_element(s.z.begin(), s.z.end());
     const double lo = std::min(0.0, *zlo), hi = std::max(*zhi, lo + 1e-3);  // zero (the stability limit) in range
     f.commands.push_back("set cbrange [" + shortNumber(lo, 6) + ":" + shortNumber(hi, 6) + "]");
-    f.commands.push_back("set format cb '%.3g'");
     f.series.push_back(std::move(s));
     f.commands.push_back("set cblabel 'damping ratio zeta [-]'");
     f.commands.push_back("set palette defined (0 '#d62728', 0.5 '#ffbf00', 1 '#2ca02c')");

@@ -13,17 +13,6 @@ namespace {
 using namespace tables::response;
 constexpr double kDeg = M_PI / 180.0;
 
-/// The table of `spec` with the same instance label as `t` (nullptr if none).
-const Table* sameInstance(const Results& r, const TableSpecPtr& spec, const Table& t) {
-  const auto at = t.name.find('@');
-  const std::string label = at == std::string::npos ? "" : t.name.substr(at);
-  for (const Table* x : r.tablesOf(spec)) {
-    const auto xa = x->name.find('@');
-    if ((xa == std::string::npos ? "" : x->name.substr(xa)) == label) return x;
-  }
-  return nullptr;
-}
-
 void peakOrbits(const Table& t, const Table& pk, int xc, int px, const RowGroups& stations, Figure& orbits) {
   std::vector<std::size_t> done;  // grid rows (of the first station) already drawn
   const auto& first = stations.front().second;
@@ -78,13 +67,12 @@ std::vector<Figure> sweepFigures(const FigureInput& in, const tables::ResponseSp
     polar.series.push_back(Series{"", {p.x.front()}, {p.y.front()}, "points pt 5 ps 1.2 lc rgb 'black'", {}});
     polar.series.push_back(std::move(p));
   }
-  polar.commands = {"set xzeroaxis lt -1", "set yzeroaxis lt -1", "set format x '%.3g'", "set format y '%.3g'",
-                    "set xtics rotate by -30"};
+  polar.commands = {"set xzeroaxis lt -1", "set yzeroaxis lt -1", "set xtics rotate by -30"};
   Figure orbits{figureName(sec + "_orbits", t), what + ": orbits at the peaks", "x [" + unit + "]", "y [" + unit + "]",
                 false, false, true, {}, {},
                 "Response orbits (ellipses from major, minor semi-axis and inclination) at each station, at the "
                 "sweep point nearest each peak."};
-  orbits.commands = {"set format x '%.3g'", "set format y '%.3g'", "set xtics rotate by -30"};
+  orbits.commands = {"set xtics rotate by -30"};
   if (const Table* pk = sameInstance(in.results, specs.peaks, t); pk && !pk->rows.empty()) {
     const int px = requireColumn(*pk, sync ? PeakSpeed : PeakFrequency), pa = requireColumn(*pk, PeakAmplitude);
     amp.series.push_back(tableSeries("peaks", *pk, px, pa, allRows(*pk), "points pt 6 ps 1.6 lw 2 lc rgb 'black'"));

@@ -83,6 +83,16 @@ std::vector<double> settingList(const Results& r, const std::string& key, const 
 
 std::string axisLabel(const Column& c) { return c.unit.empty() ? c.name : c.name + " [" + c.unit + "]"; }
 
+const Table* sameInstance(const Results& r, const TableSpecPtr& spec, const Table& t) {
+  const auto label = [](const std::string& name) {
+    const auto at = name.find('@');
+    return at == std::string::npos ? std::string() : name.substr(at);
+  };
+  for (const Table* x : r.tablesOf(spec))
+    if (label(x->name) == label(t.name)) return x;
+  return nullptr;
+}
+
 int requireColumn(const Table& t, int spec_column) {
   const int c = t.column(spec_column);
   if (c < 0) {

@@ -38,6 +38,10 @@ WHIRL_API std::vector<double> settingList(const Results& r, const std::string& k
 /// "name [unit]" of a column, as in the CSV header ("name" if it has no unit).
 WHIRL_API std::string axisLabel(const Column& c);
 
+/// The table of `spec` with the same instance label as `t` ("campbell_crossings@low" for
+/// "campbell@low"; unlabelled for unlabelled), nullptr if the run has none.
+WHIRL_API const Table* sameInstance(const Results& r, const TableSpecPtr& spec, const Table& t);
+
 /// The table's column made from declared column `spec_column`; InputError naming the table if
 /// it has none (results read back from a file another version wrote).
 WHIRL_API int requireColumn(const Table& t, int spec_column);
