@@ -521,6 +521,7 @@ DampedSearchResult SeedNewton::findModes(const DampedSystem& sys, const DampedWi
 
     DampedMode mode;
     mode.nu = nu;
+    mode.spin = sys.spin(nu);
     mode.system_damping = c * s0;
     mode.modal_mass = m * s0;
     mode.zeta = c / (2.0 * m * nu);

@@ -376,6 +376,7 @@ DampedSearchResult StateSpace::findModes(const DampedSystem& sys, const DampedWi
   for (const auto& [s, md] : found) {
     DampedMode mode;
     mode.nu = std::abs(s);
+    mode.spin = sys.spin(mode.nu);
     mode.zeta = -s.real() / std::abs(s);
     mode.eigenvalue = s;
     mode.log_decrement = logDecrement(mode.zeta);
