@@ -71,7 +71,7 @@ if(WHIRL_BUILD_BENCHMARKS)
 endif()
 
 # Areas with their own CMakeLists (isolated-mass analyses, bearing models).
-foreach(area isolator bearings torsion damped figures compare decks golden)
+foreach(area isolator bearings torsion damped figures compare decks golden contract sdk)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
