@@ -39,14 +39,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// A folder of this process for the empty study file and the output folders, removed at exit.
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("whirl_analysis_contract_" + std::to_string(::getpid()));
+  Scratch() {
+    fs::create_directories(dir);
+    std::ofstream(dir / "empty.ini") << "# no study settings: the analysis' defaults\n";
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
 fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("whirl_analysis_contract_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    std::ofstream(d / "empty.ini") << "# no study settings: the analysis' defaults\n";
-    return d;
-  }();
-  return dir;
+  static const Scratch s;
+  return s.dir;
 }
 
 /// The bundled model an analysis without a case runs on.
