@@ -205,6 +205,9 @@ struct Outcome {
 
 }  // namespace
 
+// Longer than 80 lines, kept whole for now: issue 16 ("damped modes and root searches that never
+// mislead") replaces this search by one that verifies every root and counts the roots of a
+// window; it is split then, not before (splitting the code about to be replaced is churn).
 DampedSearchResult SeedNewton::findModes(const DampedSystem& sys, const DampedWindow& win) const {
   DampedSearchResult out;
   const auto& g = win.grid;

@@ -84,6 +84,9 @@ StateSpace::StateSpace(Options o) : o_(o) {}
 StateSpace::~StateSpace() = default;
 int StateSpace::reducedSize() const { return last_size_; }
 
+// Longer than 80 lines, as is findModes below, kept whole for now: issue 16 replaces the dense
+// state space and its silent modal reduction by an exact banded shift-and-invert eigensolver;
+// both functions are rewritten (and split) then.
 const ReducedRotor& StateSpace::reduced(const DampedSystem& sys, double spin, double nu) const {
   const AssembledRotor& m = sys.rotor();
   std::ostringstream key;

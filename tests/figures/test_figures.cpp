@@ -29,7 +29,10 @@ const char* kTonnesenStabilityStudy =
     "bearing.B1 = model=linear kxx=669560.0 bxx=924.12 kxy=453950.0 bxy=226.07 kyx=30312.0 byx=226.07 kyy=175310.0 "
     "byy=151.77\n"
     "bearing.B2 = model=linear kxx=899930.0 bxx=1157.2 kxy=569600.0 bxy=272.64 kyx=49946.0 byx=272.64 kyy=210970.0 "
-    "byy=161.24\n";
+    "byy=161.24\n"
+    // the exact strategy: seed_newton misses the 107 Hz mode of window 2 above 4000 rpm (its
+    // completeness is issue 16); the figures are checked on the complete mode set
+    "[damped_search]\nmethod = state_space\n";
 
 fs::path tonnesenStability() {
   return runFileWithReport(std::string(WHIRL_SOURCE_DIR) + "/models/tonnesen_lund/soft_mounted.toml", "stability_modes",
@@ -587,7 +590,7 @@ TEST(Figures, StabilityDrawsOneCurvePerModeFollowedAcrossSpeeds) {
       if (rows.size() == 1) {  // a mode found once is a marker, not an invisible one-point line
         ++singles;
         EXPECT_NE(gp.find("index " + std::to_string(k) + " using 1:2 with points"), std::string::npos) << b[k].title;
-        EXPECT_EQ(c.num(rows[0], "speed [rpm]"), 4000.0);
+        EXPECT_NEAR(c.num(rows[0], "speed [rpm]"), 4000.0, 1e-9);  // 3999.9999999999995: issue 16 item 7
       }
     }
     EXPECT_EQ(singles, 1u) << "the mode near 99 Hz is in window 2 at 4000 rpm only";

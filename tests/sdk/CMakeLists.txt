@@ -9,7 +9,7 @@ set_tests_properties(sdk_analysis_example PROPERTIES TIMEOUT 300 LABELS sdk)
 
 # a build configured without tests and benchmarks (GoogleTest and Google Benchmark hidden),
 # installed, with both out-of-tree examples built against it. It compiles the libraries, the
-# plugins and `whirl` once more (~9 CPU minutes): not in the sanitizer pass (label sdk).
+# plugins and `whirl` once more, at -O0: not in the sanitizer pass (label sdk).
 add_test(NAME sdk_install_without_test_packages
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_install_test.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/install_work)

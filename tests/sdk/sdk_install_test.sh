@@ -6,7 +6,9 @@
 # `whirl-bearing-table`: its default target), install it, and build both out-of-tree examples
 # (the bearing plugin tests/bearings/sdk_example and the analysis plugin
 # tests/sdk/analysis_example) against that installation and run them with its `whirl`.
-# Compiles the kernel, the plugins and the program once more: ~9 CPU minutes.
+# Compiles the kernel, the plugins and the program once more, unoptimised (-O0, no debug
+# information: this is a packaging test, and -O0 compiles in a fraction of the Release time;
+# the two example runs are small).
 # usage: sdk_install_test.sh <whirl source dir> <work dir>
 set -euo pipefail
 src=$1 work=$2
@@ -14,7 +16,7 @@ jobs=${WHIRL_SDK_TEST_JOBS:-$(nproc)}
 rm -rf "$work"
 mkdir -p "$work"
 build="$work/build" prefix="$work/prefix"
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DWHIRL_BUILD_TESTS=OFF -DWHIRL_BUILD_BENCHMARKS=OFF \
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DWHIRL_BUILD_TESTS=OFF -DWHIRL_BUILD_BENCHMARKS=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON --no-warn-unused-cli > "$work/configure.log"
 if grep -Eq '^(GTest_DIR|GTEST_[A-Z_]*|benchmark_DIR):' "$build/CMakeCache.txt"; then
   echo "the build without tests looked for GoogleTest or Google Benchmark:" >&2
