@@ -23,6 +23,31 @@ TEST(Units, UsConversionsAreExactAndWeightBasedMassesUseTheModelGravity) {
   EXPECT_EQ(Units::parse("si"), UnitSystem::SI);
 }
 
+TEST(Units, TypedSpeedsAndFrequenciesReadBackExactly) {
+  // issue 16 item 7: 4000 rpm -> rad/s -> rpm gave 3999.9999999999995 (two roundings); a value
+  // the user typed (at most three decimals) comes back exactly, every other value is the plain
+  // conversion (to the last bit)
+  int typed_rpm = 0, typed_hz = 0;
+  for (int k = 1; k <= 200000; ++k) {
+    for (double x : {double(k), k / 10.0, k / 1000.0}) {
+      typed_rpm += radPerSecToRpm(rpmToRadPerSec(x)) == x;
+      typed_hz += radPerSecToHz(hzToRadPerSec(x)) == x;
+    }
+  }
+  EXPECT_EQ(typed_rpm, 600000);
+  EXPECT_EQ(typed_hz, 600000);
+  EXPECT_EQ(radPerSecToRpm(rpmToRadPerSec(8000.0)), 8000.0);
+  EXPECT_EQ(radPerSecToHz(hzToRadPerSec(99.3)), 99.3);
+  for (double w : {1234.5678901234567, 0.1, 3.0e5, 628.3185307179587}) {
+    const double rpm = radPerSecToRpm(w), hz = radPerSecToHz(w);
+    // a snapped value maps back to exactly w; an unsnapped one is the plain conversion
+    EXPECT_TRUE(rpmToRadPerSec(rpm) == w || rpm == w * 60.0 / kTwoPi) << w;
+    EXPECT_TRUE(hzToRadPerSec(hz) == w || hz == w / kTwoPi) << w;
+    EXPECT_NEAR(rpm, w * 60.0 / kTwoPi, 1e-15 * rpm);
+    EXPECT_NEAR(hz, w / kTwoPi, 1e-15 * hz);
+  }
+}
+
 TEST(Params, DefaultsConversionRangesAndUnknownNames) {
   ParamSchema s;
   s.real("k", 0.0, Quantity::Stiffness, "stiffness", 0.0);

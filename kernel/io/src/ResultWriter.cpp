@@ -20,7 +20,7 @@ std::string show(const Cell& cell, int precision) {
 
 void appendExactCell(std::string& out, const Cell& cell) {
   if (const auto* d = std::get_if<double>(&cell)) {
-    if (std::isfinite(*d)) appendExact(out, *d);
+    if (std::isfinite(*d)) appendShortest(out, *d);
   } else if (const auto* i = std::get_if<long>(&cell)) {
     out += std::to_string(*i);
   } else {
@@ -51,7 +51,7 @@ std::string jsonString(const std::string& s) {
 
 void appendJsonCell(std::string& out, const Cell& cell) {
   if (const auto* d = std::get_if<double>(&cell)) {
-    if (std::isfinite(*d)) appendExact(out, *d);
+    if (std::isfinite(*d)) appendShortest(out, *d);
     else out += "null";
   } else if (const auto* i = std::get_if<long>(&cell)) {
     out += std::to_string(*i);

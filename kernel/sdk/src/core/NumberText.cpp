@@ -31,12 +31,17 @@ void appendSignificant(std::string& out, double v, int digits) {
   append(out, v, std::chars_format::general, digits < 1 ? 1 : digits);
 }
 
-std::string shortest(double v) {
-  std::string s;
-  if (special(s, v)) return s;
+void appendShortest(std::string& out, double v) {
+  if (special(out, v)) return;
   std::array<char, 32> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);  // shortest round trip, shorter form
-  return s.append(buf.data(), r.ptr);
+  out.append(buf.data(), r.ptr);
+}
+
+std::string shortest(double v) {
+  std::string s;
+  appendShortest(s, v);
+  return s;
 }
 
 std::string exact(double v) {

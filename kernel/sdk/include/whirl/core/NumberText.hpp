@@ -3,8 +3,9 @@
 /// The one number formatter of Whirl: every number written to a file, a table or a message
 /// goes through these functions (std::to_chars underneath: no streams, no locale). Each
 /// form is defined by the text it produces:
-///   shortest(v)       the shortest text that reads back as exactly v ("1e-12", "0.1")
-///   exact(v)          17 significant digits, C's "%.17g" (CSV and JSON columns)
+///   shortest(v)       the shortest text that reads back as exactly v ("1e-12", "0.1"; the
+///                     CSV and JSON columns: 4000, not 4000.0000000000000)
+///   exact(v)          17 significant digits, C's "%.17g"
 ///   significant(v, p) p significant digits, C's "%.*g" (the text report; what an
 ///                     ostream with setprecision(p) prints)
 ///   fixed(v, d)       d decimals, C's "%.*f" (timings)
@@ -26,6 +27,7 @@ WHIRL_API std::string roundTrip(double v);
 
 /// Appends the same texts to `out` (no temporary string: the writers' hot path).
 WHIRL_API void appendExact(std::string& out, double v);
+WHIRL_API void appendShortest(std::string& out, double v);
 WHIRL_API void appendSignificant(std::string& out, double v, int digits);
 
 }  // namespace whirl

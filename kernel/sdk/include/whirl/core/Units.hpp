@@ -7,6 +7,7 @@
 /// The `us` system follows the seed report: in, lbf, weight in lb, weight density lb/in^3,
 /// weight-based inertia lb*in^2, psi, rpm. Weight-based inputs divide by the model's
 /// gravity constant g (default standard gravity 386.088 in/s^2; the report used 386.4).
+#include <cmath>
 #include <string>
 
 #include "whirl/core/Export.hpp"
@@ -83,8 +84,28 @@ class WHIRL_API Units {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 inline double rpmToRadPerSec(double rpm) { return rpm * kTwoPi / 60.0; }
-inline double radPerSecToRpm(double w) { return w * 60.0 / kTwoPi; }
 inline double hzToRadPerSec(double hz) { return hz * kTwoPi; }
-inline double radPerSecToHz(double w) { return w / kTwoPi; }
+
+namespace detail {
+/// `back` (an SI value converted back to the user's unit), or the decimal with at most three
+/// decimals near it that `to_si` maps to exactly `si`: the value the user typed. Converting
+/// 4000 rpm to rad/s and back gives 3999.9999999999995 (two roundings); both are the same
+/// rad/s value, and the user's 4000 is the one to print. A few multiplications, no text.
+template <class ToSI>
+double typedValue(double si, double back, ToSI to_si) {
+  if (!(std::fabs(back) < 1e15)) return back;
+  for (double scale : {1.0, 10.0, 100.0, 1000.0}) {
+    const double v = std::nearbyint(back * scale) / scale;
+    if (to_si(v) == si) return v;
+  }
+  return back;
+}
+}  // namespace detail
+
+/// rpm of a spin speed; exactly the typed value for a speed that came from rpmToRadPerSec of
+/// a value with at most three decimals.
+inline double radPerSecToRpm(double w) { return detail::typedValue(w, w * 60.0 / kTwoPi, rpmToRadPerSec); }
+/// Hz of a circular frequency; exactly the typed value for one that came from hzToRadPerSec.
+inline double radPerSecToHz(double w) { return detail::typedValue(w, w / kTwoPi, hzToRadPerSec); }
 
 }  // namespace whirl
