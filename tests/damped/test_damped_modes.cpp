@@ -6,8 +6,14 @@
 #include "whirl/core/Error.hpp"
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
 
 using namespace whirl;
+namespace fs = std::filesystem;
 using whirl::test::kPi;
 
 namespace {
@@ -193,7 +199,7 @@ TEST(DampedMultiMode, SeedAgreesWithStateSpaceEveryMode) {
     for (int level = 0; level < 2; ++level) {
       const auto brg = bearings(level == 0 ? 1.0 : 0.5);
       const LevelTwo l2(l1, {{"b1", 0, brg[0].get()}, {"b2", 8, brg[1].get()}});
-      const auto all = modes(l2, *el, *ss, spin, {{20.0, 400.0}}, 9, 1);
+      const auto all = modes(l2, *el, *ss, spin, {{20.0, 400.0}}, 9, 50);  // every mode of the window
       ASSERT_GE(all.modes.size(), 6u) << rpm;  // including the 352-354 Hz mode
       for (std::size_t j = 0; j < all.modes.size(); ++j) {
         const auto& ref = all.modes[j].mode;
@@ -244,7 +250,7 @@ TEST(DampedMultiMode, StateSpaceUndampedMatchesExactConservativeModes) {
     rq.backward = false;
     const auto exact = asynchronousResonances(l2, *test::search("newton"), rq);
     const auto ss = test::damped("state_space", test::params({{"elements_per_segment", "4"}, {"modes", "30"}}));
-    const auto got = modes(l2, *el, *ss, rq.speeds[0], {{20.0, 1500.0}});
+    const auto got = modes(l2, *el, *ss, rq.speeds[0], {{20.0, 1500.0}}, 9, 50);
     ASSERT_GE(exact.size(), 3u);
     ASSERT_EQ(got.modes.size(), exact.size()) << rpm;
     for (std::size_t i = 0; i < exact.size(); ++i) {
@@ -262,7 +268,7 @@ TEST(DampedSeed, DeflationFindsFurtherRootsInTheSameWindow) {
   auto el = test::element("euler_distributed");
   const LevelOne l1(r, *el, 2 * kPi * 600);
   const LevelTwo l2(l1, {{"left", 0, b.get()}, {"right", 2, b.get()}});
-  const auto ss = modes(l2, *el, *test::damped("state_space"), 0.0, {{10.0, 500.0}});
+  const auto ss = modes(l2, *el, *test::damped("state_space"), 0.0, {{10.0, 500.0}}, 9, 50);
   ASSERT_GE(ss.modes.size(), 2u) << joined(ss.warnings);
   const double f1 = ss.modes[0].mode.nu / (2 * kPi), f2 = ss.modes[1].mode.nu / (2 * kPi);
   DampedModeRequest rq;
@@ -348,4 +354,74 @@ TEST(DampedSeed, WindowWithoutRootAndNonConvergingStartAreReported) {
   rq.points = 2;
   EXPECT_THROW(dampedModes(l2, *el, *test::damped("seed_newton"), rq), InputError);
   EXPECT_THROW(test::damped("seed_newton", test::params({{"islo", "7"}})), InputError);
+}
+
+// issue 16 item 6: whatever a strategy returns, a window reports oscillating modes only (an
+// overdamped root has no frequency and no log decrement), at most the number sought, each
+// dropped root named in one warning; the table's stability label has a round-off band.
+TEST(DampedScreen, OverdampedRootsAndModesBeyondTheCountAreDroppedWithOneWarningEach) {
+  const auto mode = [](double nu, double zeta, Complex s) {
+    DampedMode m;
+    m.nu = nu;
+    m.zeta = zeta;
+    m.eigenvalue = s;
+    m.log_decrement = logDecrement(zeta);
+    return m;
+  };
+  const double w = 2 * kPi * 100.0;
+  DampedSearchResult r;
+  r.modes = {mode(1452.6, 1.0, Complex(-1452.6, 0.0)),                     // a real eigenvalue (state space)
+             mode(w, 0.01, w * Complex(-0.01, std::sqrt(1 - 1e-4))),         // a mode
+             mode(1.2 * w, 0.02, 1.2 * w * Complex(-0.02, std::sqrt(1 - 4e-4))),  // a mode
+             mode(2 * w, 3.99, Complex(0.0, 0.0)),                           // zeta > 1 (seed: no eigenvalue)
+             mode(3 * w, 0.05, 3 * w * Complex(-0.05, std::sqrt(1 - 25e-4)))};   // beyond modes = 2
+  screenDampedModes(r, 2);
+  ASSERT_EQ(r.modes.size(), 2u);
+  EXPECT_EQ(r.modes[0].nu, w);
+  EXPECT_EQ(r.modes[1].nu, 1.2 * w);
+  ASSERT_EQ(r.warnings.size(), 2u) << joined(r.warnings);
+  EXPECT_NE(r.warnings[0].find("overdamped (real, non-oscillating) roots not reported as a mode: s = -1452.6 1/s (zeta 1)"),
+            std::string::npos)
+      << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("(zeta 3.99)"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[1].find("more modes than the 2 sought"), std::string::npos) << r.warnings[1];
+  EXPECT_NE(r.warnings[1].find("300 Hz (zeta 0.05)"), std::string::npos) << r.warnings[1];
+  // nothing to drop: no warning
+  DampedSearchResult clean;
+  clean.modes = {mode(w, 0.01, w * Complex(-0.01, std::sqrt(1 - 1e-4)))};
+  screenDampedModes(clean, 1);
+  EXPECT_EQ(clean.modes.size(), 1u);
+  EXPECT_TRUE(clean.warnings.empty());
+}
+
+// An undamped rotor's modes have |zeta| ~ 1e-12 of round-off: labelled neutral, not UNSTABLE or
+// stable (damped_modes.neutral_zeta, default 1e-6); the damped Jeffcott rotor's zeta 0.011 is stable.
+TEST(DampedScreen, RoundOffDampingIsNeutralInTheTable) {
+  const fs::path dir = fs::temp_directory_path() / ("whirl_damped_neutral_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto labels = [&](const std::string& name, const std::string& extra) {
+    const std::string cmd = std::string(WHIRL_EXE) + " run " + std::string(WHIRL_SOURCE_DIR) +
+                            "/models/jeffcott_damped/model.toml " + extra +
+                            " --set analysis.run=damped_modes --set damped_modes.speeds_rpm=0,3000"
+                            " --set damped_modes.windows_hz=5,100 --set damped_search.method=state_space"
+                            " --set damped_modes.cross_check=false -o " +
+                            (dir / name).string() + " > " + (dir / "log.txt").string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(dir / name / "damped_modes.csv");
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> out;
+    while (std::getline(in, line)) {
+      for (const char* l : {",stable,", ",neutral,", ",UNSTABLE,"})
+        if (line.find(l) != std::string::npos) out.push_back(std::string(l).substr(1, std::string(l).size() - 2));
+    }
+    return out;
+  };
+  const auto undamped = labels("undamped", "--set damped_modes.bearing.left=b=0 --set damped_modes.bearing.right=b=0");
+  ASSERT_FALSE(undamped.empty());
+  for (const auto& l : undamped) EXPECT_EQ(l, "neutral");
+  const auto damped = labels("damped", "");
+  ASSERT_FALSE(damped.empty());
+  for (const auto& l : damped) EXPECT_EQ(l, "stable");
+  fs::remove_all(dir);
 }

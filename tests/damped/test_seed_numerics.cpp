@@ -106,6 +106,7 @@ TEST(SeedPolish, ReachesTheRootFromAFarSplineRootOnAWideWindow) {
   const auto seed = dampedModes(l2, *el, *test::damped("seed_newton"), rq);
   ASSERT_EQ(seed.modes.size(), 1u);
   EXPECT_TRUE(seed.warnings.empty()) << seed.warnings.front();
+  rq.cap_modes = false;  // the reference: every mode of the window
   const auto ss = dampedModes(l2, *el, *test::damped("state_space"), rq);
   const DampedMode& a = seed.modes[0].mode;
   const DampedMode* ref = nullptr;

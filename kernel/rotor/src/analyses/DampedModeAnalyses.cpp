@@ -97,12 +97,18 @@ namespace rotor_analyses {
 
 namespace {
 
-void addModeRows(Table& t, const std::string& key, const DampedModeRun& run, const Units& u) {
+/// The stability of a damping ratio: |zeta| <= `neutral` is "neutral" (within round-off and the
+/// search's accuracy: undamped bearings give |zeta| ~ 1e-12), not stable or UNSTABLE.
+const char* stability(double zeta, double neutral) {
+  return zeta > neutral ? "stable" : (zeta < -neutral ? "UNSTABLE" : "neutral");
+}
+
+void addModeRows(Table& t, const std::string& key, const DampedModeRun& run, const Units& u, double neutral) {
   for (const auto& m : run.modes) {
     const double c = std::isfinite(m.mode.system_damping) ? u.fromSI(Quantity::Damping, m.mode.system_damping) : 0.0;
     t.rows.push_back({key, radPerSecToRpm(m.mode.spin), long(m.window + 1), std::string(problemName(m.problem)),
-                      radPerSecToHz(m.mode.nu), m.mode.zeta, std::isfinite(m.mode.log_decrement) ? m.mode.log_decrement : 0.0,
-                      std::string(m.mode.zeta > 0 ? "stable" : (m.mode.zeta < 0 ? "UNSTABLE" : "neutral")), c,
+                      radPerSecToHz(m.mode.nu), m.mode.zeta, m.mode.log_decrement,
+                      std::string(stability(m.mode.zeta, neutral)), c,
                       std::isfinite(m.mode.d_check) ? m.mode.d_check : 0.0, radPerSecToHz(m.mode.error_estimate)});
   }
 }
@@ -128,6 +134,7 @@ class DampedModes final : public Analysis {
     starts_ = st;
     rq_.record = p.boolean("iteration_record");
     cross_ = p.boolean("cross_check");
+    neutral_ = p.real("neutral_zeta");
   }
 
   void prepare(AnalysisSystem& system, const std::string& instance) override {
@@ -151,7 +158,7 @@ class DampedModes final : public Analysis {
     }
     Results r;
     Table t = makeTable(synchronous_ ? tables::damped_modes::criticalSpec() : tables::damped_modes::spec(), out);
-    addModeRows(t, ctx_.strategyKey(), run, out);
+    addModeRows(t, ctx_.strategyKey(), run, out, neutral_);
     r.evaluations[t.name] += run.evaluations;
     r.add(std::move(t));
     for (const auto& w : run.warnings) r.warn(w);
@@ -243,6 +250,7 @@ class DampedModes final : public Analysis {
   DampedModeRequest rq_;
   std::vector<double> starts_;
   bool cross_ = true;
+  double neutral_ = 1e-6;
   double top_ = 0.0;
   DampedContext ctx_;
 };
@@ -278,6 +286,9 @@ AnalysisInfo dampedInfo(bool synchronous) {
           "user starts in every window: frequency [Hz], system damping [model damping unit], ... (the seed's card 17)");
   s.boolean("iteration_record", false, "keep the seed_newton iteration record (<analysis>_iterations.csv)");
   s.boolean("cross_check", true, "repeat every search with the other damped strategy and tabulate both");
+  s.real("neutral_zeta", 1e-6, Quantity::Dimensionless,
+         "a mode with |zeta| at or below this is labelled neutral (round-off, the search's accuracy), not stable or UNSTABLE",
+         0.0, 0.01);
   declareRevisions(s);
   a.reads = {"damped_search", "level2"};
   return a;

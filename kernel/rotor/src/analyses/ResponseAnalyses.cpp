@@ -64,6 +64,23 @@ namespace rotor_analyses {
 
 namespace {
 
+/// The damped modes of a response peak at grid point k of `t`: every mode found in the window
+/// [lo, hi] from three grid points below the peak to three above (not capped at one: the
+/// strategy may find two there, and each is a row of the resonance table).
+DampedModeRun peakModes(const DampedContext& ctx, const LevelTwo& l2, const ElementTransfer& element, bool synchronous,
+                        const std::vector<double>& t, std::size_t k, double spin, double& lo, double& hi) {
+  lo = t[k > 2 ? k - 3 : 0];
+  hi = t[std::min(t.size() - 1, k + 3)];
+  DampedModeRequest rq;
+  rq.synchronous = synchronous;
+  if (!synchronous) rq.speeds = {spin};
+  rq.windows = {{lo, hi}};
+  rq.points = 9;
+  rq.backward = !synchronous;
+  rq.cap_modes = false;
+  return dampedModes(l2, element, ctx.strategy(), rq);
+}
+
 /// The response sweep tables, the peaks, the damped resonances and the response along the
 /// rotor there.
 void reportResponse(const std::string& sec, const tables::ResponseSpecs& specs, const DampedContext& ctx,
@@ -107,16 +124,8 @@ void reportResponse(const std::string& sec, const tables::ResponseSpecs& specs, 
     pk.rows.push_back({long(stn), radPerSecToRpm(p.response.spin), radPerSecToHz(p.response.nu),
                        out.fromSI(Quantity::Length, p.amplitude)});
     alongRows("peak", p.response);
-    // the damped mode of this peak: a window of the grid around it
-    const std::size_t k = std::size_t(p.grid_index);
-    const double lo = t[k > 2 ? k - 3 : 0], hi = t[std::min(t.size() - 1, k + 3)];
-    DampedModeRequest rq;
-    rq.synchronous = synchronous;
-    if (!synchronous) rq.speeds = {sweep.front().spin};
-    rq.windows = {{lo, hi}};
-    rq.points = 9;
-    rq.backward = !synchronous;
-    const auto run = dampedModes(l2, element, ctx.strategy(), rq);
+    double lo = 0.0, hi = 0.0;
+    const auto run = peakModes(ctx, l2, element, synchronous, t, std::size_t(p.grid_index), sweep.front().spin, lo, hi);
     if (run.modes.empty()) {  // information for the table, not a warning: the messages go to results.json
       const std::string unit = synchronous ? " rpm" : " Hz";
       const double scale = synchronous ? radPerSecToRpm(1.0) : radPerSecToHz(1.0);

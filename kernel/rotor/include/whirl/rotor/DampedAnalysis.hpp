@@ -74,6 +74,7 @@ struct DampedModeRequest {
   std::vector<int> window_points;                    ///< per window (speed/frequency groups); empty: points
   GridSpacing spacing = GridSpacing::Geometric;
   int modes = 1;                                     ///< modes sought per window
+  bool cap_modes = true;                             ///< report at most `modes` per window
   bool forward = true, backward = true;              ///< used when the bearings are isotropic
   bool synchronous = false;                          ///< damped critical speeds (nu = order * spin)
   double order = 1.0;
@@ -106,9 +107,17 @@ struct DampedModeRun {
 };
 
 /// Damped modes in every window at every speed (or on the synchronous line). InputError on a
-/// bad request (window outside (0, inf), fewer than 2 points, ...).
+/// bad request (window outside (0, inf), fewer than 2 points, ...). Whatever the strategy, a
+/// window reports only oscillating modes (screenDampedModes) and, with rq.cap_modes, at most
+/// `rq.modes` of them.
 WHIRL_API DampedModeRun dampedModes(const LevelTwo& l2, const ElementTransfer& element,
                                     const DampedEigenStrategy& strategy, const DampedModeRequest& rq);
+
+/// The modes a window may report, from a strategy's result: an overdamped root (zeta >= 1, or
+/// an eigenvalue with |Im s| <= 1e-9 |s|: it does not oscillate, and has no frequency or log
+/// decrement) is not a mode, and at most `modes` are kept, the lowest in frequency. Every root
+/// dropped is named in one warning added to `r.warnings`.
+WHIRL_API void screenDampedModes(DampedSearchResult& r, int modes);
 
 /// Splits a mode shape (rows of `system.dofs()`) into whirl components per action DOF.
 WHIRL_API void shapeComponents(const LevelTwo& l2, const DampedSystem& system, const Eigen::VectorXcd& shape,
