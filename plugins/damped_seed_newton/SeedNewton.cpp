@@ -1,3 +1,5 @@
+// Over 400 lines, with findModes over 80, on purpose for now: issue 16 replaces this search
+// (every root verified, window root counts) and splits the file with it.
 #include "SeedNewton.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Over 400 lines, with reduced() and findModes() over 80, on purpose for now: issue 16 replaces
+// the dense state space and its modal reduction by a banded shift-and-invert eigensolver.
 #include "StateSpace.hpp"
 
 #include <algorithm>
