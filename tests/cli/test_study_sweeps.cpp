@@ -14,6 +14,7 @@
 #include "TestSupport.hpp"
 #include "whirl/rotor/Sweep.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace fs = std::filesystem;
 using whirl::InputError;
@@ -267,4 +268,43 @@ TEST(StudyLevelTwo, MovedBearingAppliesToDampedAnalyses) {
   ASSERT_FALSE(a.empty());
   ASSERT_FALSE(b.empty());
   EXPECT_GT(std::fabs(a[0] / b[0] - 1.0), 1e-3);
+}
+
+TEST(StudyCriticalSpeeds, BackwardWhirlCriticalSpeedsAreWhereTheBackwardCurvesCrossTheSpeed) {
+  // issue 16 item 5: order = -1 gives the synchronous backward critical speeds. Independent
+  // check: at each of them, natural_frequencies (backward whirl) has a frequency equal to the
+  // spin; the overhung disk's gyroscopic coupling puts them below the forward ones.
+  const std::string base = "[analysis]\nrun = critical_speeds\n[critical_speeds]\nmode_shapes = false\n"
+                           "rpm_min = 100\nrpm_max = 60000\npoints = 60\n";
+  const RunRecord fwd = run("overhung_disk", base + "order = 1\n");
+  const RunRecord bwd = run("overhung_disk", base + "order = -1\n");
+  const auto& f = table(fwd, "critical_speeds");
+  const auto& b = table(bwd, "critical_speeds");
+  ASSERT_GE(b.rows.size(), 2u);
+  ASSERT_GE(f.rows.size(), 1u);
+  EXPECT_LT(num(b.rows[0][2]), num(f.rows[0][2])) << "gyroscopic softening of the backward whirl";
+  EXPECT_NE(b.title.find("backward whirl"), std::string::npos) << b.title;
+  EXPECT_EQ(num(b.rows[0][0]), -1.0);
+  for (const auto& row : b.rows) {
+    const double rpm = num(row[2]), hz = num(row[3]);
+    EXPECT_NEAR(hz, rpm / 60.0, 1e-12 * hz);
+    std::ostringstream nf;
+    nf << "[analysis]\nrun = natural_frequencies\n[natural_frequencies]\nmode_shapes = false\nwhirl = backward\n"
+       << "speeds_rpm = " << whirl::roundTrip(rpm) << "\nf_min_hz = " << 0.5 * hz << "\nf_max_hz = " << 2.0 * hz << "\npoints = 30\n";
+    const RunRecord at = run("overhung_disk", nf.str());
+    double nearest = 1e300;
+    for (const auto& r : table(at, "natural_frequencies").rows) nearest = std::min(nearest, std::fabs(num(r[3]) - hz));
+    EXPECT_LT(nearest, 1e-7 * hz) << rpm << " rpm";
+  }
+  // order 0 is refused with the key and what is valid
+  EXPECT_THROW(
+      {
+        try {
+          run("overhung_disk", base + "order = 0\n");
+        } catch (const whirl::InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("other than 0"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      whirl::InputError);
 }

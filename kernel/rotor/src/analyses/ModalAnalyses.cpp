@@ -3,6 +3,7 @@
 // mode shapes at the stations.
 #include "whirl/rotor/analyses/ModalTables.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "../figures/Figures.hpp"
@@ -26,7 +27,7 @@ const TableSpecPtr& natural_frequencies::spec() {
 
 const TableSpecPtr& critical_speeds::spec() {
   static const TableSpecPtr t = declareTable(
-      "critical_speeds", "Undamped critical speeds (forward whirl, frequency = {order} x speed)",
+      "critical_speeds", "Undamped critical speeds ({whirl} whirl, frequency = {order} x speed)",
       {keyColumn("order", ColumnUnit::fixed("-")), modeColumn(), valueColumn("speed", ColumnUnit::fixed("rpm"), 10, true),
        valueColumn("frequency", ColumnUnit::fixed("Hz"), 10), infoColumn("error estimate", ColumnUnit::fixed("rpm"), 2)},
       TableOutput::Report, CompareRows::Roots);
@@ -133,8 +134,14 @@ class CriticalSpeeds final : public Analysis {
   explicit CriticalSpeeds(const ParamSet& p) {
     sweep_ = readSweep(p, "critical_speeds", SweepAxis::Speed, kSpeedWindow);
     rq_.spacing = sweep_.spacing;
-    rq_.order = p.real("order");
-    if (!(rq_.order > 0.0)) throw InputError("study: critical_speeds.order must be positive");
+    // order < 0: the backward whirl line, whirl frequency |order| x speed against the spin
+    const double order = p.real("order");
+    if (!(order != 0.0) || !std::isfinite(order))
+      throw InputError(p.origin("order") + ": critical_speeds.order = " + roundTrip(order) +
+                       ": give a finite order other than 0 (1: synchronous forward whirl, -1: backward)");
+    rq_.order = std::fabs(order);
+    rq_.sense = order > 0.0 ? Whirl::Forward : Whirl::Backward;
+    signed_order_ = order;
     rq_.shapes = p.boolean("mode_shapes");
   }
   void prepare(AnalysisSystem& system, const std::string&) override { system.as<RotorSystem>("critical_speeds"); }
@@ -152,10 +159,11 @@ class CriticalSpeeds final : public Analysis {
       for (std::size_t i = 0; i < modes.size(); ++i) modes[i].number = int(i + 1);
     }
     const Units& out = rotor.outputUnits();
-    Table t = makeTable(tables::critical_speeds::spec(), out, {{"order", significant(rq_.order)}});
+    Table t = makeTable(tables::critical_speeds::spec(), out,
+                        {{"order", significant(rq_.order)}, {"whirl", rq_.sense == Whirl::Forward ? "forward" : "backward"}});
     Table shapes = makeTable(tables::mode_shapes::criticalSpec(), out);
     for (const auto& m : modes) {
-      t.rows.push_back({rq_.order, long(m.number), radPerSecToRpm(m.spin), radPerSecToHz(m.frequency),
+      t.rows.push_back({signed_order_, long(m.number), radPerSecToRpm(m.spin), radPerSecToHz(m.frequency),
                         radPerSecToRpm(m.error_estimate)});
       if (rq_.shapes) addModeShapeRows(shapes, out, "critical_speeds", m);
     }
@@ -169,6 +177,7 @@ class CriticalSpeeds final : public Analysis {
 
  private:
   CriticalSpeedRequest rq_;
+  double signed_order_ = 1.0;  ///< as given: negative for backward whirl
   Sweep sweep_;
 };
 
@@ -191,11 +200,12 @@ AnalysisInfo naturalFrequenciesInfo() {
 AnalysisInfo criticalSpeedsInfo() {
   AnalysisInfo a;
   a.key = "critical_speeds";
-  a.description = "undamped critical speeds on an order line (frequency = order x speed, forward whirl)";
+  a.description = "undamped critical speeds on an order line (frequency = |order| x speed; order < 0: backward whirl)";
   a.system = "rotor";
   declareSweep(a.schema, SweepAxis::Speed, kSpeedWindow);
-  a.schema.real("order", 1.0, Quantity::Dimensionless, "order of the line: frequency = order x speed (1: synchronous); > 0",
-                0.0);
+  a.schema.real("order", 1.0, Quantity::Dimensionless,
+                "order of the line: whirl frequency = |order| x speed; 1: synchronous forward whirl, -1: synchronous "
+                "backward whirl; not 0");
   a.schema.boolean("mode_shapes", true, "write the critical-speed mode shapes (critical_speed_shapes.csv)");
   a.tables = {tables::critical_speeds::spec(), tables::mode_shapes::criticalSpec()};
   a.figures = rotor_figures::criticalSpeedFigures;
