@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -423,5 +424,31 @@ TEST(DampedScreen, RoundOffDampingIsNeutralInTheTable) {
   const auto damped = labels("damped", "");
   ASSERT_FALSE(damped.empty());
   for (const auto& l : damped) EXPECT_EQ(l, "stable");
+  fs::remove_all(dir);
+}
+
+// issue 16 item 2 (last part): the seed's spurious root in a wide window (jeffcott_damped, 5-400
+// Hz, modes = 2: 44.72 Hz, zeta -0.287 "UNSTABLE"; true modes 28.83 and ~231 Hz) is paired with
+// the state-space mode 28.83 Hz 36 % away: a warning, not a silent table row. The bundled study
+// (narrow windows) agrees within 1e-4 + 3 zeta^2 and warns nothing of the kind.
+TEST(DampedCrossCheck, DisagreementBeyondTheDefinitionsIsAWarning) {
+  const fs::path dir = fs::temp_directory_path() / ("whirl_damped_cross_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string model = std::string(WHIRL_SOURCE_DIR) + "/models/jeffcott_damped/";
+  const auto run = [&](const std::string& args) {
+    const std::string cmd = std::string(WHIRL_EXE) + " run " + model + "model.toml " + args + " -o " +
+                            (dir / "out").string() + " > " + (dir / "log.txt").string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(dir / "log.txt");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string wide = run("--set analysis.run=damped_modes --set damped_modes.windows_hz=5,400 --set damped_modes.modes=2");
+  EXPECT_NE(wide.find("warning: cross-check: 0 rpm, window 1: seed_newton's mode at 44.72"), std::string::npos) << wide;
+  EXPECT_NE(wide.find("more than the 1e-4 + 3 zeta^2 their definitions allow"), std::string::npos) << wide;
+  const std::string bundled = run("-c " + model + "study.ini");
+  EXPECT_NE(bundled.find("Cross-check: seed_newton against state_space"), std::string::npos) << bundled;
+  EXPECT_EQ(bundled.find("warning: cross-check: "), std::string::npos) << bundled;
   fs::remove_all(dir);
 }

@@ -2,7 +2,9 @@
 // `damped_critical_speeds` (on the synchronous line), on the Level-II rotor with its actual
 // bearings (spec Sec. 7.4-7.10); `cross_check = true` repeats every search with the other
 // damped strategy.
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "../figures/Figures.hpp"
 #include "Analyses.hpp"
@@ -184,7 +186,9 @@ class DampedModes final : public Analysis {
     if (ctx_.other()) {
       const auto o = dampedModes(l2, rotor.element(), *ctx_.other(), rq_);
       for (const auto& w : o.warnings) r.warn("cross-check (" + ctx_.otherKey() + "): " + w);
-      r.add(crossCheck(run, o, out));
+      std::vector<std::string> disagree;
+      r.add(crossCheck(run, o, out, disagree));
+      for (const auto& w : disagree) r.warn(w);
       r.line("");
     }
     return r;
@@ -226,7 +230,13 @@ class DampedModes final : public Analysis {
     }
   }
 
-  Table crossCheck(const DampedModeRun& a, const DampedModeRun& b, const Units& out) const {
+  /// The cross-check table: each mode of `a` next to the nearest mode of `b` in the same window
+  /// (and speed). The two strategies compute different frequencies (seed: nu_a, state space:
+  /// |s|), which differ at second order in the damping: |nu_a / |s| - 1| is 0.8 to 1.4 zeta^2
+  /// on the bundled rotors. A pair further apart than 1e-4 + 3 zeta^2, or a mode of `a` with no
+  /// mode of `b` in its window, is a disagreement: one warning each in `disagree`.
+  Table crossCheck(const DampedModeRun& a, const DampedModeRun& b, const Units& out,
+                   std::vector<std::string>& disagree) const {
     Table t = makeTable(synchronous_ ? tables::damped_cross_check::criticalSpec() : tables::damped_cross_check::spec(), out,
                         {{"a", ctx_.strategyKey()}, {"b", ctx_.otherKey()}});
     for (const auto& m : a.modes) {
@@ -235,9 +245,29 @@ class DampedModes final : public Analysis {
         if ((synchronous_ || n.mode.spin == m.mode.spin) && n.window == m.window &&
             (!best || std::fabs(n.mode.nu - m.mode.nu) < std::fabs(best->mode.nu - m.mode.nu)))
           best = &n;
-      if (!best) continue;
-      t.rows.push_back({radPerSecToRpm(m.mode.spin), radPerSecToHz(m.mode.nu), radPerSecToHz(best->mode.nu),
-                        best->mode.nu / m.mode.nu - 1.0, m.mode.zeta, best->mode.zeta});
+      std::ostringstream at;
+      at.precision(6);
+      if (!synchronous_) at << radPerSecToRpm(m.mode.spin) << " rpm, ";
+      at << "window " << m.window + 1 << ": " << ctx_.strategyKey() << "'s mode at " << radPerSecToHz(m.mode.nu)
+         << " Hz (zeta " << m.mode.zeta << ")";
+      if (!best) {
+        disagree.push_back("cross-check: " + at.str() + " has no " + ctx_.otherKey() +
+                           " mode in its window (a mode one strategy misses or the other invents)");
+        continue;
+      }
+      const double diff = best->mode.nu / m.mode.nu - 1.0;
+      const double zeta = std::max(std::fabs(m.mode.zeta), std::fabs(best->mode.zeta));
+      if (!(std::fabs(diff) <= 1e-4 + 3.0 * zeta * zeta)) {
+        std::ostringstream w;
+        w.precision(3);
+        w << "cross-check: " << at.str() << " and the nearest " << ctx_.otherKey() << " mode ("
+          << significant(radPerSecToHz(best->mode.nu)) << " Hz, zeta " << significant(best->mode.zeta)
+          << ") differ by " << diff << ", more than the 1e-4 + 3 zeta^2 their definitions allow: not the same "
+          << "mode (one strategy misses a mode or reports one the rotor does not have)";
+        disagree.push_back(w.str());
+      }
+      t.rows.push_back({radPerSecToRpm(m.mode.spin), radPerSecToHz(m.mode.nu), radPerSecToHz(best->mode.nu), diff,
+                        m.mode.zeta, best->mode.zeta});
     }
     return t;
   }
