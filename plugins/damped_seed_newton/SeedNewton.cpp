@@ -311,8 +311,9 @@ DampedSearchResult SeedNewton::findModes(const DampedSystem& sys, const DampedWi
             rec.push_back(step);
             res.message = std::string("the iteration leaves the window at its ") + (low ? "lower" : "upper") +
                           " bound " + hz(bound) + " (" + std::to_string(restarts - 1) +
-                          " restarts): no root it can reach in " + window_text + "; the nearest root lies " +
-                          (low ? "below" : "above") + ": shift the window " + (low ? "lower" : "higher");
+                          " restarts): no root it can reach in " + window_text + " from this start; its steps point " +
+                          (low ? "below" : "above") + " the window (where a root may lie: not verified; a root " +
+                          "inside may still be missed): widen or narrow the window, or give a start";
             return res;
           }
           if (start_nu < 0.0) start_nu = startFrequency(w);

@@ -335,7 +335,9 @@ TEST(DampedSeed, WindowWithoutRootAndNonConvergingStartAreReported) {
   const std::string w = joined(none.warnings);
   EXPECT_NE(w.find("found 0 of the 1 modes sought"), std::string::npos) << w;
   EXPECT_NE(w.find("leaves the window"), std::string::npos) << w;
-  EXPECT_NE(w.find("shift the window lower"), std::string::npos) << w;
+  // the bounce mode lies below this window: the steps point there, and the message says only
+  // that (the direction is not a verified root: issue 16)
+  EXPECT_NE(w.find("its steps point below the window (where a root may lie: not verified"), std::string::npos) << w;
   const auto ssnone = modes(l2, *el, *test::damped("state_space"), 0.0, {{1.3 * f0, 1.45 * f0}});
   EXPECT_TRUE(ssnone.modes.empty());
   EXPECT_NE(joined(ssnone.warnings).find("found 0 of the 1 modes sought"), std::string::npos);
