@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "whirl/core/Error.hpp"
+#include "DampedText.hpp"
 #include "whirl/core/Units.hpp"
 
 namespace whirl {
@@ -22,12 +23,7 @@ int dofIndex(const std::vector<LateralActionDof>& dofs, int station, bool slope)
   return -1;
 }
 
-std::string hz(double nu) {
-  std::ostringstream o;
-  o.precision(6);
-  o << radPerSecToHz(nu) << " Hz";
-  return o.str();
-}
+using damped_text::hz;
 
 }  // namespace
 

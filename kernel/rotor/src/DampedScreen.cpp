@@ -4,21 +4,13 @@
 #include <sstream>
 #include <string>
 
+#include "DampedText.hpp"
 #include "whirl/core/Units.hpp"
 #include "whirl/rotor/DampedAnalysis.hpp"
 
 namespace whirl {
 
-namespace {
-
-std::string hz(double nu) {
-  std::ostringstream o;
-  o.precision(6);
-  o << radPerSecToHz(nu) << " Hz";
-  return o.str();
-}
-
-}  // namespace
+using damped_text::hz;
 
 void screenDampedModes(DampedSearchResult& r, int modes) {
   std::vector<DampedMode> kept;
