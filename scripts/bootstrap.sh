@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(g++ make cmake libeigen3-dev libboost-dev libboost-program-options-dev libsundials-dev
           libgtest-dev libgmock-dev libtomlplusplus-dev libbenchmark-dev gnuplot-nox
-          nlohmann-json3-dev chromium)
+          nlohmann-json3-dev libspectra-dev chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

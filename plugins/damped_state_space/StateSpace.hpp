@@ -1,15 +1,21 @@
 #pragma once
 /// @file StateSpace.hpp
-/// Damped eigen strategy `state_space`: an independent check of the seed's iteration. It
-/// assembles its own model of the same rotor and bearings — a consistent-mass Euler-Bernoulli
-/// finite-element model (Hermite cubic elements, `elements_per_segment` per segment) with the
-/// rigid bodies, the element's end inertias (the seed's half-segment rotary and polar
-/// correction), the gyroscopic matrix, the constraints and the full 16-coefficient bearings
-/// — reduces it once per rotor to a few free-interface modes plus static attachment modes
-/// at the bearing DOFs, and solves the complex eigenproblem (K + s C + s^2 M) x = 0 of the
-/// reduced model for all modes at once (first-order form, shifted so that massless DOFs
-/// and rigid-body modes need no special case). Frequency-dependent bearings are frozen at
-/// the mode's own |s| by a secant iteration; on a synchronous line the spin follows |s|.
+/// Damped eigen strategy `state_space`: an independent check of the seed's iteration on a
+/// finite-element model of the same rotor and bearings (FeRotor.hpp), solved exactly — no
+/// modal reduction — with a banded shift-and-invert eigensolver (QuadraticEigen.hpp):
+/// 1. the window is searched by shift-and-invert Arnoldi solves of the Cartesian model,
+///    shifts placed until every eigenvalue with |s| in the window and |zeta| <= `zeta_cover`
+///    is certified found (WindowCover.hpp); bearings frozen at the window's centre, or — when
+///    coefficients depend on frequency or the spin follows the frequency (synchronous line) —
+///    at every grid point for the stretch of the window around it;
+/// 2. each eigenvalue found is refined by Newton's method in the problem's own form (whirl
+///    coordinates z = x + i y for a forward or backward problem on isotropic bearings, the
+///    Cartesian model for the coupled problem), with the bearings and spin at the mode's own
+///    |s| (secant iteration) when they depend on it;
+/// 3. a mode is reported only if its relative backward error |Q(s) x| / ((|K| + |s||C| +
+///    |s|^2 |M|) |x|) is below 1e-10 and |s| lies in the window.
+/// A bearing on a pedestal keeps the pedestal's mass, stiffness and damping as degrees of
+/// freedom of their own (no series coefficient, no pole).
 #include <map>
 #include <memory>
 #include <string>
@@ -21,12 +27,11 @@ namespace whirl::plugins::state_space {
 
 struct Options {
   int elements_per_segment = 2;
-  int modes = 8;           ///< free-interface modes kept per plane (<= 0: no reduction)
-  bool reduction = true;
+  int max_shifts = 60;       ///< shift-and-invert solves per window stretch before giving up
+  double zeta_cover = 0.7;   ///< the window is searched completely for |zeta| up to this
 };
 
-/// The finite-element rotor, one plane (both planes are identical), reduced.
-struct ReducedRotor;
+class FeRotor;
 
 class StateSpace final : public DampedEigenStrategy {
  public:
@@ -34,15 +39,11 @@ class StateSpace final : public DampedEigenStrategy {
   ~StateSpace() override;
   DampedSearchResult findModes(const DampedSystem& system, const DampedWindow& window) const override;
 
-  /// Size of the reduced model per plane for the last system (for reports and tests).
-  int reducedSize() const;
-
  private:
-  const ReducedRotor& reduced(const DampedSystem& system, double spin, double nu) const;
+  const FeRotor& model(const DampedSystem& system) const;
   Options o_;
-  // the reduction depends only on the rotor, element and bearing stations: cached by content
-  mutable std::map<std::string, std::shared_ptr<ReducedRotor>> cache_;
-  mutable int last_size_ = 0;
+  // the finite-element model depends only on the rotor, element and support stations
+  mutable std::map<std::string, std::shared_ptr<FeRotor>> cache_;
 };
 
 void register_into(Registry& registry);

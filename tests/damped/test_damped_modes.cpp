@@ -181,7 +181,7 @@ TEST(DampedMultiMode, SeedAgreesWithStateSpaceEveryMode) {
   m.actions.push_back(ActionStation{8, false, true, true});
   auto el = test::element("euler_distributed");
   const LevelOne l1(m, *el, 2 * kPi * 2500);
-  const auto ss = test::damped("state_space", test::params({{"elements_per_segment", "4"}, {"modes", "30"}}));
+  const auto ss = test::damped("state_space", test::params({{"elements_per_segment", "4"}}));
   const auto seed = test::damped("seed_newton");
   auto bearings = [&](double scale) {
     auto b = [&](double kxx, double kyy, double kxy, double kyx, double bxx, double byy, double bxy) {
@@ -250,7 +250,7 @@ TEST(DampedMultiMode, StateSpaceUndampedMatchesExactConservativeModes) {
     rq.points = 40;
     rq.backward = false;
     const auto exact = asynchronousResonances(l2, *test::search("newton"), rq);
-    const auto ss = test::damped("state_space", test::params({{"elements_per_segment", "4"}, {"modes", "30"}}));
+    const auto ss = test::damped("state_space", test::params({{"elements_per_segment", "4"}}));
     const auto got = modes(l2, *el, *ss, rq.speeds[0], {{20.0, 1500.0}}, 9, 50);
     ASSERT_GE(exact.size(), 3u);
     ASSERT_EQ(got.modes.size(), exact.size()) << rpm;

@@ -10,6 +10,7 @@
 #include "whirl/core/Error.hpp"
 #include "DampedText.hpp"
 #include "whirl/core/Units.hpp"
+#include "whirl/rotor/Pedestal.hpp"
 
 namespace whirl {
 
@@ -46,7 +47,14 @@ LevelTwoDampedSystem::LevelTwoDampedSystem(const LevelTwo& l2, const ElementTran
     for (const auto& a : d) dofs_.push_back({a.station, a.slope, Whirl::Forward});
   if (problem != WhirlProblem::Forward)
     for (const auto& a : d) dofs_.push_back({a.station, a.slope, Whirl::Backward});
-  for (const auto& b : l2.bearings()) supports_.push_back({b.station, b.bearing, b.name});
+  for (const auto& b : l2.bearings()) {
+    DampedSupport s{b.station, b.bearing, b.name, nullptr, {}};
+    if (const auto* p = dynamic_cast<const PedestalBearing*>(b.bearing)) {
+      s.on_pedestal = &p->bearing();
+      s.pedestal = p->pedestal();
+    }
+    supports_.push_back(s);
+  }
 }
 
 LevelTwoDampedSystem LevelTwoDampedSystem::atSpeed(const LevelTwo& l2, const ElementTransfer& element, double spin,

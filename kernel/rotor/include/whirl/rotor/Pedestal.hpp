@@ -9,18 +9,10 @@
 #include <vector>
 
 #include "whirl/bearing/BearingImpedance.hpp"
+#include "whirl/bearing/PedestalProperties.hpp"
 #include "whirl/core/Units.hpp"
 
 namespace whirl {
-
-struct PedestalProperties {
-  double mass = 0.0;        ///< [kg]
-  double k = 0.0;           ///< lineal stiffness to ground [N/m]
-  double b = 0.0;           ///< lineal damping to ground [N*s/m]
-  double inertia = 0.0;     ///< rotational inertia (angular block) [kg*m^2]
-  double k_theta = 0.0;     ///< angular stiffness to ground [N*m/rad]; 0 = angularly rigid
-  double b_theta = 0.0;     ///< angular damping [N*m*s/rad]
-};
 
 class WHIRL_API PedestalBearing final : public BearingImpedance {
  public:

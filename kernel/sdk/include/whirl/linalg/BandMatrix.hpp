@@ -28,6 +28,7 @@ class BandMatrix {
     ld_ = 2 * kl + ku + 1;
     ab_.assign(std::size_t(ld_) * std::size_t(n), Scalar(0));
     pivots_.assign(std::size_t(n), 0);
+    if constexpr (!std::is_same_v<Scalar, double>) inverse_pivots_.assign(std::size_t(n), Scalar(0));
     factored_ = false;
   }
   int size() const { return n_; }
@@ -114,7 +115,7 @@ class BandMatrix {
   void solve(std::vector<Scalar>& b, double tiny = 1e-300) const {
     const int kv = ku_ + kl_;
     double hi = 0.0;
-    for (int j = 0; j < n_; ++j) hi = std::max(hi, std::abs(ab(kv, j)));
+    for (int j = 0; j < n_; ++j) hi = std::max(hi, magnitude(ab(kv, j)));
     for (int j = 0; j < n_; ++j) {
       const int km = std::min(kl_, n_ - 1 - j);
       const int p = pivots_[std::size_t(j)];
@@ -123,8 +124,13 @@ class BandMatrix {
     }
     for (int j = n_ - 1; j >= 0; --j) {
       Scalar d = ab(kv, j);
-      if (d == Scalar(0)) d = Scalar(tiny * (hi > 0 ? hi : 1.0));
-      b[std::size_t(j)] /= d;
+      if constexpr (std::is_same_v<Scalar, double>) {
+        if (d == Scalar(0)) d = Scalar(tiny * (hi > 0 ? hi : 1.0));
+        b[std::size_t(j)] /= d;
+      } else {  // complex: multiply by the pivot's inverse (a complex division is ~10x slower)
+        if (d == Scalar(0)) b[std::size_t(j)] /= Scalar(tiny * (hi > 0 ? hi : 1.0));
+        else b[std::size_t(j)] *= inverse_pivots_[std::size_t(j)];
+      }
       const Scalar x = b[std::size_t(j)];
       for (int i = std::max(0, j - kv); i < j; ++i) b[std::size_t(i)] -= ab(kv + i - j, j) * x;
     }
@@ -167,7 +173,7 @@ class BandMatrix {
       int jp = 0;
       double best = -1.0;
       for (int p = 0; p <= km; ++p) {
-        const double a = std::abs(ab(kv + p, j));
+        const double a = magnitude(ab(kv + p, j));
         if (a > best) {
           best = a;
           jp = p;
@@ -184,6 +190,7 @@ class BandMatrix {
       }
       Scalar* col = &ab(kv, j);
       const Scalar inv = Scalar(1) / col[0];
+      if constexpr (!std::is_same_v<Scalar, double>) inverse_pivots_[std::size_t(j)] = inv;
       for (int p = 1; p <= km; ++p) col[p] *= inv;
       for (int c = j + 1; c <= ju; ++c) {
         Scalar* target = &ab(kv + j - c, c);
@@ -200,6 +207,12 @@ class BandMatrix {
     return regular;
   }
 
+  /// Pivot magnitude: |a| for real, |Re a| + |Im a| for complex (LAPACK's choice: no hypot).
+  static double magnitude(Scalar a) {
+    if constexpr (std::is_same_v<Scalar, double>) return std::fabs(a);
+    else return std::fabs(a.real()) + std::fabs(a.imag());
+  }
+
   Scalar& ab(int r, int c) { return ab_[std::size_t(r) + std::size_t(c) * std::size_t(ld_)]; }
   const Scalar& ab(int r, int c) const {
     return ab_[std::size_t(r) + std::size_t(c) * std::size_t(ld_)];
@@ -209,6 +222,7 @@ class BandMatrix {
   int n_ = 0, kl_ = 0, ku_ = 0, ld_ = 1;
   std::vector<Scalar> ab_;
   std::vector<int> pivots_;
+  std::vector<Scalar> inverse_pivots_;  // complex only: 1 / U(j, j)
   bool factored_ = false;
 };
 

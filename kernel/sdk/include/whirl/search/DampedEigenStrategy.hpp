@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include "whirl/bearing/BearingImpedance.hpp"
+#include "whirl/bearing/PedestalProperties.hpp"
 #include "whirl/core/Export.hpp"
 #include "whirl/core/Types.hpp"
 #include "whirl/core/WideReal.hpp"
@@ -62,10 +63,17 @@ struct AssembledRotor {
 };
 
 /// An actual bearing acting on the rotor (the complete set of supports besides constraints).
+/// `bearing` is what the journal sees. When the bearing sits on a flexible pedestal,
+/// `bearing` is the series combination (frequency dependent, with a pole where the pedestal
+/// resonates on the bearing), `on_pedestal` the bearing between journal and pedestal and
+/// `pedestal` the pedestal's own properties: a strategy that models the pedestal as degrees
+/// of freedom of its own uses those two instead of `bearing`.
 struct DampedSupport {
   int station = 0;
   const BearingImpedance* bearing = nullptr;
   std::string name;
+  const BearingImpedance* on_pedestal = nullptr;  ///< non-null: the bearing sits on `pedestal`
+  PedestalProperties pedestal;
 };
 
 /// The damped impedance at one frequency.
