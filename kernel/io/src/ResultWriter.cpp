@@ -12,8 +12,9 @@ namespace whirl {
 
 namespace {
 
+/// A cell in the text report; NaN, a missing value (a blank CSV field, null in JSON), is blank.
 std::string show(const Cell& cell, int precision) {
-  if (const auto* d = std::get_if<double>(&cell)) return significant(*d, precision);
+  if (const auto* d = std::get_if<double>(&cell)) return std::isnan(*d) ? std::string() : significant(*d, precision);
   if (const auto* i = std::get_if<long>(&cell)) return std::to_string(*i);
   return std::get<std::string>(cell);
 }
