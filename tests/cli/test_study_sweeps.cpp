@@ -65,6 +65,7 @@ void expectSameNumbers(const ResultTable& a, const ResultTable& b) {
   for (std::size_t i = 0; i < a.rows.size(); ++i)
     for (std::size_t c = 0; c < a.columns.size(); ++c) {
       if (std::holds_alternative<std::string>(a.rows[i][c])) continue;
+      if (std::isnan(num(a.rows[i][c])) && std::isnan(num(b.rows[i][c]))) continue;  // both blank
       EXPECT_DOUBLE_EQ(num(a.rows[i][c]), num(b.rows[i][c])) << a.name << " row " << i << " " << a.columns[c].name;
     }
 }
@@ -264,7 +265,7 @@ TEST(StudyLevelTwo, MovedBearingAppliesToDampedAnalyses) {
   ASSERT_GE(m.rows.size(), 2u);
   expectSameNumbers(m, table(built_in, "damped_modes"));
   // and it is not the unmoved rotor
-  const auto a = column(m, 4), b = column(table(plain, "damped_modes"), 4);  // frequency [Hz]
+  const auto a = column(m, 4), b = column(table(plain, "damped_modes"), 4);  // |s| / 2pi [Hz]
   ASSERT_FALSE(a.empty());
   ASSERT_FALSE(b.empty());
   EXPECT_GT(std::fabs(a[0] / b[0] - 1.0), 1e-3);

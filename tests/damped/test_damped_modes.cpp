@@ -447,7 +447,8 @@ TEST(DampedCrossCheck, DisagreementBeyondTheDefinitionsIsAWarning) {
     return ss.str();
   };
   const std::string wide = run("--set analysis.run=damped_modes --set damped_modes.windows_hz=5,400 --set damped_modes.modes=2");
-  EXPECT_NE(wide.find("warning: cross-check: 0 rpm, window 1: seed_newton's mode at 44.72"), std::string::npos) << wide;
+  EXPECT_NE(wide.find("warning: cross-check: 0 rpm, window 1, forward: seed_newton's mode at 44.72"), std::string::npos)
+      << wide;
   EXPECT_NE(wide.find("more than the 1e-4 + 3 zeta^2 their definitions allow"), std::string::npos) << wide;
   const std::string bundled = run("-c " + model + "study.ini");
   EXPECT_NE(bundled.find("Cross-check: seed_newton against state_space"), std::string::npos) << bundled;

@@ -2,6 +2,7 @@
 // against closed forms, response along the rotor, bearing forces, peaks, orbit parameters.
 #include <gtest/gtest.h>
 
+#include "CliSupport.hpp"
 #include "DampedTestSupport.hpp"
 #include "whirl/core/Error.hpp"
 
@@ -235,7 +236,8 @@ TEST(DampedCli, BundledJeffcottDamped) {
   // peaks: row 2 = the disk (station 3): speed, amplitude
   EXPECT_NEAR(column("unbalance_response_peaks.csv", 2, 1) / 1730.067687, 1.0, 1e-7);
   EXPECT_NEAR(column("unbalance_response_peaks.csv", 2, 3) / 4.566855407e-4, 1.0, 1e-8);
-  // cross-check table: state-space frequency and zeta against the cubic's root
-  EXPECT_NEAR(column("damped_modes_cross_check.csv", 1, 2) / 28.830987607, 1.0, 1e-8);
-  EXPECT_NEAR(column("damped_modes_cross_check.csv", 1, 5) / 0.010976141, 1.0, 1e-6);
+  // cross-check table (by column name): state-space |s| / 2pi and zeta against the cubic's root
+  const whirl::test::CsvTable x(out + "/damped_modes_cross_check.csv");
+  EXPECT_NEAR(x.number(0, "|s| / 2pi state_space [Hz]") / 28.830987607, 1.0, 1e-8);
+  EXPECT_NEAR(x.number(0, "zeta state_space [-]") / 0.010976141, 1.0, 1e-6);
 }

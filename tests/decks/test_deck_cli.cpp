@@ -206,7 +206,7 @@ TEST(DeckCli, DampedAsynchronousDeckInTheReportLayout) {
     EXPECT_NE(r.out.find(s), std::string::npos) << "missing '" << s << "'";
   // a damped mode inside the first frequency group (the report: 68.11 Hz)
   bool found = false;
-  for (double f : column(d / "damped_modes@g1f1.csv", "frequency")) found = found || (f > 60.0 && f < 80.0);
+  for (double f : column(d / "damped_modes@g1f1.csv", "seed nu_a")) found = found || (f > 60.0 && f < 80.0);
   EXPECT_TRUE(found);
 }
 

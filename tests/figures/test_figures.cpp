@@ -120,8 +120,10 @@ TEST(Figures, CampbellColoursTheDampedModesOfTheRunByDampingRatio) {
   const Csv c = readCsv(d / "damped_modes.csv");
   const auto b = readDat(d / "figures" / "campbell.dat");
   const Block& dots = b.back();
-  EXPECT_EQ(dots.title, "damped modes (colour: damping ratio)");
-  expectBlockIsCsv(dots, c, "speed [rpm]", "frequency [Hz]", every);
+  EXPECT_EQ(dots.title, "damped modes, |s| / 2pi (colour: damping ratio)");
+  expectBlockIsCsv(dots, c, "speed [rpm]", "|s| / 2pi [Hz]", every);
+  EXPECT_NE(slurp(d / "figures" / "campbell.gp").find("damped modes: |s| / 2pi [Hz]"), std::string::npos)
+      << "the frequency axis says which quantity the dots are";
   ASSERT_EQ(dots.z.size(), c.rows.size());
   for (std::size_t r = 0; r < c.rows.size(); ++r) expectNear(dots.z[r], c.num(r, "zeta [-]"), "colour = zeta");
   EXPECT_NE(slurp(d / "figures" / "campbell.gp").find("using 1:2:3 with points pt 7 ps 1.6 palette"), std::string::npos);
@@ -577,11 +579,11 @@ TEST(Figures, StabilityDrawsOneCurvePerModeFollowedAcrossSpeeds) {
       for (std::size_t i = 1; i < rows.size(); ++i) {
         EXPECT_EQ(group(rows[i]), group(rows[0])) << b[k].title << ": one window and whirl";
         EXPECT_GT(c.num(rows[i], "speed [rpm]"), c.num(rows[i - 1], "speed [rpm]")) << b[k].title;
-        // followed by nearest frequency: no other mode of the group at this speed is nearer
-        const double f0 = c.num(rows[i - 1], "frequency [Hz]"), f1 = c.num(rows[i], "frequency [Hz]");
+        // followed by nearest |s| / 2pi: no other mode of the group at this speed is nearer
+        const double f0 = c.num(rows[i - 1], "|s| / 2pi [Hz]"), f1 = c.num(rows[i], "|s| / 2pi [Hz]");
         for (std::size_t r = 0; r < c.rows.size(); ++r)
           if (r != rows[i] && group(r) == group(rows[0]) && c.num(r, "speed [rpm]") == c.num(rows[i], "speed [rpm]")) {
-            EXPECT_LT(std::fabs(f1 - f0), std::fabs(c.num(r, "frequency [Hz]") - f0)) << b[k].title;
+            EXPECT_LT(std::fabs(f1 - f0), std::fabs(c.num(r, "|s| / 2pi [Hz]") - f0)) << b[k].title;
           }
       }
       EXPECT_NE(b[k].title.find("window " + c.text(rows[0], "window") + ", " + c.text(rows[0], "whirl") + ", mode "),

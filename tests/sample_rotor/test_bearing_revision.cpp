@@ -85,7 +85,7 @@ TEST(BearingRevision, ReplacedPluginWithDampingEqualsTheModel) {
   const CsvTable ta(a / "damped_modes.csv"), tb(b / "damped_modes.csv");
   ASSERT_EQ(ta.rows(), 1u);
   ASSERT_EQ(tb.rows(), 1u);
-  EXPECT_NEAR(ta.number(0, "frequency [Hz]"), tb.number(0, "frequency [Hz]"), 1e-12 * tb.number(0, "frequency [Hz]"));
+  EXPECT_NEAR(ta.number(0, "seed nu_a [Hz]"), tb.number(0, "seed nu_a [Hz]"), 1e-12 * tb.number(0, "seed nu_a [Hz]"));
   EXPECT_NEAR(ta.number(0, "zeta"), tb.number(0, "zeta"), 1e-12);
   EXPECT_GT(ta.number(0, "zeta"), 0.01);  // the damping did reach the analysis
 }

@@ -249,7 +249,7 @@ TEST(SampleRotorStudy4, Recorded) {
 TEST(SampleRotorStudy5, DampedModesAgainstTheReport) {
   const CsvTable t = table(5, "damped_modes");
   ASSERT_EQ(t.rows(), 3u);  // one mode in the first window, two in the second (as the report)
-  const auto f = t.numbers("frequency [Hz]"), z = t.numbers("zeta");
+  const auto f = t.numbers("seed nu_a [Hz]"), z = t.numbers("zeta");  // the report's seed: nu_a
   // Not calibrated: the Table 9 coefficients are half read, half completed from a Reynolds
   // solver's ratios, and the rotor was fitted to undamped results only. Frequencies: 1 % and
   // 2 % (the undamped near-synchronous pair is within 0.6 %; the damped one also carries the
@@ -284,7 +284,7 @@ TEST(SampleRotorStudy5, ResonantResponseIsTheSteadyStateAtTheDampedFrequency) {
 
 TEST(SampleRotorStudy5, Recorded) {
   const CsvTable t = table(5, "damped_modes");
-  expectRecorded(t.numbers("frequency [Hz]"), {68.39690971, 98.83184451, 108.5746589}, "damped modes [Hz]");
+  expectRecorded(t.numbers("seed nu_a [Hz]"), {68.39690971, 98.83184451, 108.5746589}, "damped modes nu_a [Hz]");
   expectRecorded(t.numbers("zeta"), {0.0274653, 0.0339447, 0.1033696}, "zeta", kRecordedZeta);
   expectRecorded(table(5, "asynchronous_response_resonances@station18").numbers("amplitude"),
                  {1.140787248e-05, 1.981215994e-05, 2.071095064e-05, 9.434215321e-06}, "resonant response, force at 18 [in]");

@@ -30,7 +30,7 @@ TEST(SeedNewtonPolish, ConvergesOnTheSampleRotorWhateverTheGrid) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.out.find("did not converge"), std::string::npos) << points << " points:\n" << r.out;
     const CsvTable t(out / "damped_modes.csv");
-    found.push_back(t.numbers("frequency [Hz]"));
+    found.push_back(t.numbers("seed nu_a [Hz]"));
     for (const double e : t.numbers("error estimate")) EXPECT_GT(e, 0.0) << points;  // never a silent 0
   }
   ASSERT_EQ(found[0].size(), 3u);

@@ -124,8 +124,8 @@ void unbalanceItems(std::ostream& os, const Deck& d, const Runs& runs, std::size
   item(os, "19.3", "DAMPED NATURAL MODES");
   {
     using namespace tables::damped_modes;
-    groupRows(os, runs, criticalSpec(), Speed, Frequency, -1, gi, g,
-              {{"speed", "rpm", Speed}, {"frequency", "Hz", Frequency}, {"zeta", "-", Zeta}, {"system damping", "", SystemDamping}},
+    groupRows(os, runs, criticalSpec(), Speed, AbsS, -1, gi, g,
+              {{"speed", "rpm", Speed}, {"frequency", "Hz", AbsS}, {"zeta", "-", Zeta}, {"system damping", "", SystemDamping}},
               c.igen == 0 ? "(not requested: IGEN = 0)" : "(no damped mode found)");
   }
 }
@@ -169,8 +169,8 @@ void dampedItems(std::ostream& os, const Deck& d, const Runs& runs, std::size_t 
   item(os, c.irun == 4 ? "21.3" : "22.0", "DAMPED NATURAL MODES (stability: zeta < 0 unstable)");
   {
     using namespace tables::damped_modes;
-    groupRows(os, runs, spec(), Speed, Frequency, -1, gi, g,
-              {{"whirl", "", Whirl}, {"frequency", "Hz", Frequency}, {"zeta", "-", Zeta}, {"log decrement", "-", LogDecrement},
+    groupRows(os, runs, spec(), Speed, AbsS, -1, gi, g,
+              {{"whirl", "", Whirl}, {"frequency", "Hz", AbsS}, {"zeta", "-", Zeta}, {"log decrement", "-", LogDecrement},
                {"stability", "", Stability}},
               c.igen == 0 ? "(not requested: IGEN = 0)" : "(no damped mode found)");
   }

@@ -4,6 +4,7 @@
 // damped strategy.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "../figures/Figures.hpp"
@@ -18,21 +19,25 @@ namespace tables {
 
 namespace {
 
+/// The mode tables: the eigenvalue s in three forms (|s| / 2pi, Im s / 2pi, Re s), zeta and the
+/// log decrement, then the seed's own quantities (blank for another strategy).
 TableSpecPtr modeSpec(const std::string& name, const std::string& title, bool synchronous) {
+  const ColumnUnit hz = ColumnUnit::fixed("Hz"), none = ColumnUnit::fixed("-");
   ColumnSpec speed = synchronous ? valueColumn("speed", ColumnUnit::fixed("rpm"), 8, true)
                                  : keyColumn("speed", ColumnUnit::fixed("rpm"), 8);
   return declareTable(name, title,
                       {methodColumn("strategy"), speed, keyColumn("window"), keyColumn("whirl"),
-                       valueColumn("frequency", ColumnUnit::fixed("Hz"), 9, true), valueColumn("zeta", ColumnUnit::fixed("-"), 6, true),
-                       valueColumn("log decrement", ColumnUnit::fixed("-"), 6), infoColumn("stability"),
-                       valueColumn("system damping", ColumnUnit::of(Quantity::Damping), 6),
-                       infoColumn("D check", ColumnUnit::fixed("-"), 4), infoColumn("error estimate", ColumnUnit::fixed("Hz"), 2)},
+                       valueColumn("|s| / 2pi", hz, 9, true), valueColumn("Im s / 2pi", hz, 9, true),
+                       valueColumn("Re s", ColumnUnit::fixed("1/s"), 6), valueColumn("zeta", none, 6, true),
+                       valueColumn("log decrement", none, 6), infoColumn("stability"), valueColumn("seed nu_a", hz, 9),
+                       valueColumn("seed c_a", ColumnUnit::of(Quantity::Damping), 6), infoColumn("D check", none, 4),
+                       infoColumn("error estimate", hz, 2)},
                       TableOutput::Report, CompareRows::Roots);
 }
 
 TableSpecPtr shapeSpec(const std::string& name) {
   return declareTable(name, "Damped mode shapes as orbits at the action DOFs (largest deflection = 1)",
-                      {valueColumn("frequency", ColumnUnit::fixed("Hz"), 9), keyColumn("speed", ColumnUnit::fixed("rpm"), 8),
+                      {valueColumn("|s| / 2pi", ColumnUnit::fixed("Hz"), 9), keyColumn("speed", ColumnUnit::fixed("rpm"), 8),
                        keyColumn("station"), keyColumn("dof"), valueColumn("major", ColumnUnit::fixed("-"), 6),
                        valueColumn("minor", ColumnUnit::fixed("-"), 6), valueColumn("inclination", ColumnUnit::fixed("deg"), 5),
                        valueColumn("phase", ColumnUnit::fixed("deg"), 5), valueColumn("ellipticity", ColumnUnit::fixed("-"), 4)},
@@ -49,12 +54,22 @@ TableSpecPtr iterationSpec(const std::string& name) {
                        infoColumn("event")});
 }
 
-TableSpecPtr crossCheckSpec(const std::string& name) {
-  return declareTable(name, "Cross-check: {a} against {b} (nu_a vs |s|, zeta_a vs -Re s/|s|)",
-                      {keyColumn("speed", ColumnUnit::fixed("rpm"), 8), valueColumn("frequency {a}", ColumnUnit::fixed("Hz"), 9),
-                       valueColumn("frequency {b}", ColumnUnit::fixed("Hz"), 9),
-                       valueColumn("relative difference", ColumnUnit::fixed("-"), 3),
-                       valueColumn("zeta {a}", ColumnUnit::fixed("-"), 6), valueColumn("zeta {b}", ColumnUnit::fixed("-"), 6)});
+/// The cross-check tables: the pair's speed (damped_modes: the speed of both; damped critical
+/// speeds: each one's critical speed), window and whirl, then a's and b's values side by side.
+TableSpecPtr crossCheckSpec(const std::string& name, bool synchronous) {
+  const ColumnUnit hz = ColumnUnit::fixed("Hz"), none = ColumnUnit::fixed("-"), rpm = ColumnUnit::fixed("rpm");
+  std::vector<ColumnSpec> c;
+  if (synchronous) c = {valueColumn("speed {a}", rpm, 8), valueColumn("speed {b}", rpm, 8)};
+  else c = {keyColumn("speed", rpm, 8)};
+  for (ColumnSpec k : {keyColumn("window"), keyColumn("whirl"), valueColumn("|s| / 2pi {a}", hz, 9),
+                       valueColumn("|s| / 2pi {b}", hz, 9), valueColumn("relative difference", none, 3),
+                       valueColumn("Im s / 2pi {a}", hz, 9), valueColumn("Im s / 2pi {b}", hz, 9),
+                       valueColumn("zeta {a}", none, 6), valueColumn("zeta {b}", none, 6), valueColumn("MAC", none, 4)})
+    c.push_back(std::move(k));
+  return declareTable(name,
+                      "Cross-check: {a} against {b}, paired by mode shape (MAC) and eigenvalue (nu_a vs |s|, zeta_a "
+                      "vs -Re s/|s|; the seed's |s| is its nu_a)",
+                      std::move(c));
 }
 
 }  // namespace
@@ -65,7 +80,7 @@ const TableSpecPtr& damped_modes::spec() {
 }
 const TableSpecPtr& damped_modes::criticalSpec() {
   static const TableSpecPtr t =
-      modeSpec("damped_critical_speeds", "Damped critical speeds (synchronous line; speed = frequency / order)", true);
+      modeSpec("damped_critical_speeds", "Damped critical speeds (synchronous line; speed = |s| / order)", true);
   return t;
 }
 const TableSpecPtr& damped_shapes::spec() {
@@ -85,11 +100,11 @@ const TableSpecPtr& damped_iterations::criticalSpec() {
   return t;
 }
 const TableSpecPtr& damped_cross_check::spec() {
-  static const TableSpecPtr t = crossCheckSpec("damped_modes_cross_check");
+  static const TableSpecPtr t = crossCheckSpec("damped_modes_cross_check", false);
   return t;
 }
 const TableSpecPtr& damped_cross_check::criticalSpec() {
-  static const TableSpecPtr t = crossCheckSpec("damped_critical_speeds_cross_check");
+  static const TableSpecPtr t = crossCheckSpec("damped_critical_speeds_cross_check", true);
   return t;
 }
 
@@ -105,14 +120,147 @@ const char* stability(double zeta, double neutral) {
   return zeta > neutral ? "stable" : (zeta < -neutral ? "UNSTABLE" : "neutral");
 }
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// One row per mode; a NaN cell is a blank (CSV), null (JSON).
 void addModeRows(Table& t, const std::string& key, const DampedModeRun& run, const Units& u, double neutral) {
   for (const auto& m : run.modes) {
-    const double c = std::isfinite(m.mode.system_damping) ? u.fromSI(Quantity::Damping, m.mode.system_damping) : 0.0;
-    t.rows.push_back({key, radPerSecToRpm(m.mode.spin), long(m.window + 1), std::string(problemName(m.problem)),
-                      radPerSecToHz(m.mode.nu), m.mode.zeta, m.mode.log_decrement,
-                      std::string(stability(m.mode.zeta, neutral)), c,
-                      std::isfinite(m.mode.d_check) ? m.mode.d_check : 0.0, radPerSecToHz(m.mode.error_estimate)});
+    const DampedMode& d = m.mode;
+    // the seed's own quantities: a strategy without a system damping c_a (state space) has none
+    const bool seed = std::isfinite(d.system_damping);
+    const double c = seed ? u.fromSI(Quantity::Damping, d.system_damping) : kNaN;
+    t.rows.push_back({key, radPerSecToRpm(d.spin), long(m.window + 1), std::string(problemName(m.problem)),
+                      radPerSecToHz(std::abs(d.eigenvalue)), radPerSecToHz(d.eigenvalue.imag()), d.eigenvalue.real(),
+                      d.zeta, d.log_decrement, std::string(stability(d.zeta, neutral)), seed ? radPerSecToHz(d.nu) : kNaN,
+                      c, seed ? d.d_check : kNaN, radPerSecToHz(d.error_estimate)});
   }
+}
+
+// ---- the cross-check: pairing by mode shape and eigenvalue
+//
+// Each mode of strategy a is paired with at most one mode of strategy b, and each mode of b
+// with at most one of a, among the modes of the same speed (damped_modes), window and whirl
+// problem: there both strategies' shapes have the rows of one DampedSystem::dofs(). The score
+// of a candidate pair adds the shape and the eigenvalue disagreement, each scaled to 1 at its
+// warning limit:
+//   (1 - MAC) / (1 - 0.9)  +  |s_b - s_a| / (|s_a| (1e-4 + 3 zeta^2)),
+// MAC = |u^H v|^2 / (|u|^2 |v|^2) of the shapes u, v, zeta the larger |zeta| of the two. The
+// pairs are taken greedily, the lowest score first, each mode once. Two close modes (x and y on
+// anisotropic bearings) whose frequency difference is below the difference of the two
+// strategies' definitions are told apart by their shapes, where the nearest frequency is not.
+// A pair is a disagreement if its nu (the seed's nu_a, the state space's |s|) differ by more
+// than 1e-4 + 3 zeta^2 relative (their definitions differ at second order in the damping:
+// 0.8 to 1.7 zeta^2 on the rotors of docs/damped.md) or its MAC is below 0.9; so is a mode of
+// either strategy left without a partner. One warning each.
+
+constexpr double kMacMin = 0.9;
+
+/// |u^H v|^2 / (|u|^2 |v|^2); NaN if the shapes have different rows or one is zero.
+double modalAssurance(const Eigen::VectorXcd& u, const Eigen::VectorXcd& v) {
+  const double uu = u.squaredNorm(), vv = v.squaredNorm();
+  if (u.size() != v.size() || !(uu > 0.0) || !(vv > 0.0)) return kNaN;
+  return std::norm(u.dot(v)) / (uu * vv);
+}
+
+/// The relative frequency difference the definitions of nu_a and |s| allow: 1e-4 + 3 zeta^2.
+double frequencyTolerance(const DampedMode& a, const DampedMode& b) {
+  const double zeta = std::max(std::fabs(a.zeta), std::fabs(b.zeta));
+  return 1e-4 + 3.0 * zeta * zeta;
+}
+
+/// A mode of strategy a and its partner of strategy b; either null: a mode without a partner.
+struct ModePair {
+  const DampedModeResult* a = nullptr;
+  const DampedModeResult* b = nullptr;
+  double mac = kNaN;
+};
+
+bool sameGroup(const DampedModeResult& m, const DampedModeResult& n, bool synchronous) {
+  return (synchronous || m.mode.spin == n.mode.spin) && m.window == n.window && m.problem == n.problem;
+}
+
+/// The pairing score of m (strategy a) and n (strategy b): lower is more alike.
+double pairScore(const DampedModeResult& m, const DampedModeResult& n, double mac) {
+  const double shape = (1.0 - (std::isfinite(mac) ? mac : 0.0)) / (1.0 - kMacMin);
+  const double s = std::abs(n.mode.eigenvalue - m.mode.eigenvalue) /
+                   (std::abs(m.mode.eigenvalue) * frequencyTolerance(m.mode, n.mode));
+  return std::isfinite(shape + s) ? shape + s : std::numeric_limits<double>::infinity();
+}
+
+/// The pairs in the order of a's modes, then b's modes without a partner.
+std::vector<ModePair> pairModes(const DampedModeRun& a, const DampedModeRun& b, bool synchronous) {
+  struct Candidate {
+    std::size_t i, j;
+    double score, mac;
+  };
+  std::vector<Candidate> c;
+  for (std::size_t i = 0; i < a.modes.size(); ++i)
+    for (std::size_t j = 0; j < b.modes.size(); ++j)
+      if (sameGroup(a.modes[i], b.modes[j], synchronous)) {
+        const double mac = modalAssurance(a.modes[i].mode.shape, b.modes[j].mode.shape);
+        c.push_back({i, j, pairScore(a.modes[i], b.modes[j], mac), mac});
+      }
+  std::stable_sort(c.begin(), c.end(), [](const Candidate& x, const Candidate& y) { return x.score < y.score; });
+  std::vector<ModePair> out(a.modes.size());
+  std::vector<bool> taken(b.modes.size(), false);
+  for (std::size_t i = 0; i < a.modes.size(); ++i) out[i].a = &a.modes[i];
+  for (const Candidate& k : c)
+    if (!out[k.i].b && !taken[k.j]) {
+      out[k.i].b = &b.modes[k.j];
+      out[k.i].mac = k.mac;
+      taken[k.j] = true;
+    }
+  for (std::size_t j = 0; j < b.modes.size(); ++j)
+    if (!taken[j]) out.push_back({nullptr, &b.modes[j], kNaN});
+  return out;
+}
+
+/// One row of the cross-check table (see crossCheckSpec); the side without a mode is blank.
+std::vector<Cell> crossCheckRow(const ModePair& p, bool synchronous) {
+  const DampedModeResult& any = p.a ? *p.a : *p.b;
+  const auto side = [](const DampedModeResult* m, double (*f)(const DampedMode&)) { return m ? f(m->mode) : kNaN; };
+  const auto rpm = [](const DampedMode& m) { return radPerSecToRpm(m.spin); };
+  const auto abs_hz = [](const DampedMode& m) { return radPerSecToHz(std::abs(m.eigenvalue)); };
+  const auto im_hz = [](const DampedMode& m) { return radPerSecToHz(m.eigenvalue.imag()); };
+  const auto zeta = [](const DampedMode& m) { return m.zeta; };
+  std::vector<Cell> row;
+  if (synchronous) row = {side(p.a, rpm), side(p.b, rpm)};
+  else row = {rpm(any.mode)};
+  const double diff = p.a && p.b ? p.b->mode.nu / p.a->mode.nu - 1.0 : kNaN;
+  for (Cell c : {Cell(long(any.window + 1)), Cell(std::string(problemName(any.problem))), Cell(side(p.a, abs_hz)),
+                 Cell(side(p.b, abs_hz)), Cell(diff), Cell(side(p.a, im_hz)), Cell(side(p.b, im_hz)),
+                 Cell(side(p.a, zeta)), Cell(side(p.b, zeta)), Cell(p.mac)})
+    row.push_back(std::move(c));
+  return row;
+}
+
+/// "8000 rpm, window 2, coupled: seed_newton's mode at 98.8318 Hz (zeta 0.0339447)"
+std::string modeText(const DampedModeResult& m, const std::string& key, bool synchronous) {
+  std::ostringstream at;
+  at.precision(6);
+  if (!synchronous) at << radPerSecToRpm(m.mode.spin) << " rpm, ";
+  at << "window " << m.window + 1 << ", " << problemName(m.problem) << ": " << key << "'s mode at "
+     << radPerSecToHz(m.mode.nu) << " Hz (zeta " << m.mode.zeta << ")";
+  return at.str();
+}
+
+/// The warning of a pair that disagrees ("" if it agrees); keys: the strategies of a and b.
+std::string disagreement(const ModePair& p, const std::string& a_key, const std::string& b_key, bool synchronous) {
+  if (!p.a || !p.b)
+    return "cross-check: " + modeText(p.a ? *p.a : *p.b, p.a ? a_key : b_key, synchronous) + " has no " +
+           (p.a ? b_key : a_key) + " partner in its window (a mode one strategy misses or the other invents)";
+  const double diff = p.b->mode.nu / p.a->mode.nu - 1.0;
+  const bool far = !(std::fabs(diff) <= frequencyTolerance(p.a->mode, p.b->mode));
+  const bool unlike = std::isfinite(p.mac) && p.mac < kMacMin;
+  if (!far && !unlike) return "";
+  std::ostringstream w;
+  w.precision(3);
+  w << "cross-check: " << modeText(*p.a, a_key, synchronous) << " and its " << b_key << " partner ("
+    << significant(radPerSecToHz(p.b->mode.nu)) << " Hz, zeta " << significant(p.b->mode.zeta) << ")";
+  if (far) w << " differ by " << diff << ", more than the 1e-4 + 3 zeta^2 their definitions allow";
+  if (unlike) w << (far ? "; their" : ": their") << " mode shapes have a MAC of " << p.mac << ", below " << kMacMin;
+  w << ": not the same mode (one strategy misses a mode or reports one the rotor does not have)";
+  return w.str();
 }
 
 class DampedModes final : public Analysis {
@@ -169,7 +317,7 @@ class DampedModes final : public Analysis {
     for (const auto& m : run.modes)
       for (std::size_t i = 0; i < m.orbits.size(); ++i) {
         const Orbit& o = m.orbits[i];
-        shapes.rows.push_back({radPerSecToHz(m.mode.nu), radPerSecToRpm(m.mode.spin), long(m.dofs[i].station + 1),
+        shapes.rows.push_back({radPerSecToHz(std::abs(m.mode.eigenvalue)), radPerSecToRpm(m.mode.spin), long(m.dofs[i].station + 1),
                                std::string(m.dofs[i].slope ? "slope" : "deflection"), o.major, o.minor,
                                o.inclination * kDeg, o.phase * kDeg, o.ellipticity});
       }
@@ -230,44 +378,16 @@ class DampedModes final : public Analysis {
     }
   }
 
-  /// The cross-check table: each mode of `a` next to the nearest mode of `b` in the same window
-  /// (and speed). The two strategies compute different frequencies (seed: nu_a, state space:
-  /// |s|), which differ at second order in the damping: |nu_a / |s| - 1| is 0.8 to 1.4 zeta^2
-  /// on the bundled rotors. A pair further apart than 1e-4 + 3 zeta^2, or a mode of `a` with no
-  /// mode of `b` in its window, is a disagreement: one warning each in `disagree`.
+  /// The cross-check table: each mode of `a` next to its partner of `b` (pairModes); one
+  /// warning in `disagree` for each pair that disagrees and each mode without a partner.
   Table crossCheck(const DampedModeRun& a, const DampedModeRun& b, const Units& out,
                    std::vector<std::string>& disagree) const {
     Table t = makeTable(synchronous_ ? tables::damped_cross_check::criticalSpec() : tables::damped_cross_check::spec(), out,
                         {{"a", ctx_.strategyKey()}, {"b", ctx_.otherKey()}});
-    for (const auto& m : a.modes) {
-      const DampedModeResult* best = nullptr;
-      for (const auto& n : b.modes)
-        if ((synchronous_ || n.mode.spin == m.mode.spin) && n.window == m.window &&
-            (!best || std::fabs(n.mode.nu - m.mode.nu) < std::fabs(best->mode.nu - m.mode.nu)))
-          best = &n;
-      std::ostringstream at;
-      at.precision(6);
-      if (!synchronous_) at << radPerSecToRpm(m.mode.spin) << " rpm, ";
-      at << "window " << m.window + 1 << ": " << ctx_.strategyKey() << "'s mode at " << radPerSecToHz(m.mode.nu)
-         << " Hz (zeta " << m.mode.zeta << ")";
-      if (!best) {
-        disagree.push_back("cross-check: " + at.str() + " has no " + ctx_.otherKey() +
-                           " mode in its window (a mode one strategy misses or the other invents)");
-        continue;
-      }
-      const double diff = best->mode.nu / m.mode.nu - 1.0;
-      const double zeta = std::max(std::fabs(m.mode.zeta), std::fabs(best->mode.zeta));
-      if (!(std::fabs(diff) <= 1e-4 + 3.0 * zeta * zeta)) {
-        std::ostringstream w;
-        w.precision(3);
-        w << "cross-check: " << at.str() << " and the nearest " << ctx_.otherKey() << " mode ("
-          << significant(radPerSecToHz(best->mode.nu)) << " Hz, zeta " << significant(best->mode.zeta)
-          << ") differ by " << diff << ", more than the 1e-4 + 3 zeta^2 their definitions allow: not the same "
-          << "mode (one strategy misses a mode or reports one the rotor does not have)";
-        disagree.push_back(w.str());
-      }
-      t.rows.push_back({radPerSecToRpm(m.mode.spin), radPerSecToHz(m.mode.nu), radPerSecToHz(best->mode.nu), diff,
-                        m.mode.zeta, best->mode.zeta});
+    for (const ModePair& p : pairModes(a, b, synchronous_)) {
+      t.rows.push_back(crossCheckRow(p, synchronous_));
+      const std::string w = disagreement(p, ctx_.strategyKey(), ctx_.otherKey(), synchronous_);
+      if (!w.empty()) disagree.push_back(w);
     }
     return t;
   }

@@ -111,7 +111,7 @@ Figure campbell(const FigureInput& in, const Table& t) {
     using namespace tables::damped_modes;
     const Table& d = *damped.front();
     const auto dr = allRows(d);
-    Series s = tableSeries("damped modes (colour: damping ratio)", d, requireColumn(d, Speed), requireColumn(d, Frequency),
+    Series s = tableSeries("damped modes, |s| / 2pi (colour: damping ratio)", d, requireColumn(d, Speed), requireColumn(d, AbsS),
                            dr, "points pt 7 ps 1.6 palette");
     s.z = columnValues(d, requireColumn(d, Zeta), dr);
     const auto [zlo, zhi] = std::minmax_element(s.z.begin(), s.z.end());
@@ -120,7 +120,10 @@ Figure campbell(const FigureInput& in, const Table& t) {
     f.series.push_back(std::move(s));
     f.commands.push_back("set cblabel 'damping ratio zeta [-]'");
     f.commands.push_back("set palette defined (0 '#d62728', 0.5 '#ffbf00', 1 '#2ca02c')");
-    f.caption += " Filled dots: damped modes of the same run, coloured by damping ratio.";
+    f.ylabel = "whirl frequency; damped modes: |s| / 2pi [Hz]";
+    f.caption += " Filled dots: damped modes of the same run at their |s| / 2pi (the undamped-equivalent natural "
+                 "frequency of the eigenvalue s; the damped natural frequency Im s / 2pi is in damped_modes.csv), "
+                 "coloured by damping ratio.";
   }
   f.commands.push_back("set xrange [" + shortNumber(x0, 12) + ":" + shortNumber(x1, 12) + "]");
   f.commands.push_back("set yrange [0:" + shortNumber(fmax, 12) + "]");

@@ -61,7 +61,7 @@ struct Track {
 /// of modes at every speed this is the mode number within the speed, window and whirl.
 std::vector<Track> modeTracks(const Table& t) {
   using namespace tables::damped_modes;
-  const int sp = requireColumn(t, Speed), fr = requireColumn(t, Frequency), w = requireColumn(t, Window),
+  const int sp = requireColumn(t, Speed), fr = requireColumn(t, AbsS), w = requireColumn(t, Window),
             wh = requireColumn(t, Whirl);
   auto freq = [&](std::size_t r) { return number(t.rows[r][std::size_t(fr)]); };
   std::vector<Track> out;
@@ -120,11 +120,12 @@ std::string modeName(const Table& t, const Track& tr) {
 
 Figure versusSpeed(const Table& t, int column, const std::string& name, const std::string& title, const std::string& ylabel) {
   using namespace tables::damped_modes;
-  const int sp = requireColumn(t, Speed), y = requireColumn(t, column), fr = requireColumn(t, Frequency),
+  const int sp = requireColumn(t, Speed), y = requireColumn(t, column), fr = requireColumn(t, AbsS),
             w = requireColumn(t, Window);
   Figure f{figureName(name, t), title, "speed [rpm]", ylabel, false, false, false, {}, {"set xzeroaxis lt -1 lw 1.5 lc rgb 'red'"},
            "One curve per damped mode, followed across speeds within its frequency window and whirl (by nearest "
-           "frequency; the legend gives its frequency at the first speed where it was found); backward whirl dashed; "
+           "|s| / 2pi, the undamped-equivalent natural frequency of the eigenvalue s; the legend gives it at the first "
+           "speed where the mode was found); backward whirl dashed; "
            "a mode found at one speed only is a single large marker; a break in a curve: the mode was not found at "
            "that speed. Below the red zero line a mode is unstable."};
   const auto tracks = modeTracks(t);
@@ -137,7 +138,7 @@ Figure versusSpeed(const Table& t, int column, const std::string& name, const st
     static const int kPoints[] = {7, 5, 9, 11, 13};  // circle, square, triangles, diamond: one per window
     const int pt = kPoints[std::size_t(std::find(windows.begin(), windows.end(), win) - windows.begin()) % 5];
     const std::string colour = " lt " + std::to_string(lt++ % 8 + 1);
-    const std::string label = modeName(t, tr) + " (" + shortNumber(number(t.rows[r0][std::size_t(fr)]), 5) + " Hz at " +
+    const std::string label = modeName(t, tr) + " (|s| / 2pi " + shortNumber(number(t.rows[r0][std::size_t(fr)]), 5) + " Hz at " +
                               shortNumber(number(t.rows[r0][std::size_t(sp)]), 5) + " rpm)";
     Series s{label, {}, {}, "", {}};
     for (std::size_t i = 0; i < tr.rows.size(); ++i) {
@@ -160,11 +161,11 @@ Figure versusSpeed(const Table& t, int column, const std::string& name, const st
   return f;
 }
 
-/// The rows of one damped mode in a shapes table: consecutive rows of one frequency and speed,
+/// The rows of one damped mode in a shapes table: consecutive rows of one |s| / 2pi and speed,
 /// each action DOF once.
 std::vector<std::vector<std::size_t>> shapeBlocks(const Table& t) {
   using namespace tables::damped_shapes;
-  const int fr = requireColumn(t, Frequency), sp = requireColumn(t, Speed), st = requireColumn(t, Station),
+  const int fr = requireColumn(t, AbsS), sp = requireColumn(t, Speed), st = requireColumn(t, Station),
             dof = requireColumn(t, Dof);
   std::vector<std::vector<std::size_t>> out;
   std::vector<std::string> seen;
@@ -189,7 +190,7 @@ std::vector<std::vector<std::size_t>> shapeBlocks(const Table& t) {
 /// the modes of the shapes table in the same order.
 std::vector<Figure> orbitShapes(const Table& t, const Table* modes, bool critical, const std::string& base) {
   using namespace tables::damped_shapes;
-  const int fr = requireColumn(t, Frequency), sp = requireColumn(t, Speed), st = requireColumn(t, Station),
+  const int fr = requireColumn(t, AbsS), sp = requireColumn(t, Speed), st = requireColumn(t, Station),
             dof = requireColumn(t, Dof), ma = requireColumn(t, Major), mi = requireColumn(t, Minor),
             in = requireColumn(t, Inclination);
   const auto blocks = shapeBlocks(t);
@@ -199,7 +200,7 @@ std::vector<Figure> orbitShapes(const Table& t, const Table* modes, bool critica
   std::vector<double> zeta(blocks.size(), std::nan(""));
   if (modes && modes->rows.size() == blocks.size()) {
     namespace dm = tables::damped_modes;
-    const int mf = requireColumn(*modes, dm::Frequency), ms = requireColumn(*modes, dm::Speed),
+    const int mf = requireColumn(*modes, dm::AbsS), ms = requireColumn(*modes, dm::Speed),
               mz = requireColumn(*modes, dm::Zeta);
     bool same = true;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
@@ -235,7 +236,7 @@ std::vector<Figure> orbitShapes(const Table& t, const Table* modes, bool critica
     const auto& r0 = t.rows[blocks[b].front()];
     Figure f;
     f.name = figureName(chosen.size() == 1 ? base : base + "_" + std::to_string(k + 1), t);
-    const std::string hz = shortNumber(number(r0[std::size_t(fr)]), 5) + " Hz",
+    const std::string hz = "|s| / 2pi " + shortNumber(number(r0[std::size_t(fr)]), 5) + " Hz",
                       rpm = shortNumber(number(r0[std::size_t(sp)]), 5) + " rpm";
     f.title = (critical ? "Damped critical speed " + rpm + ": " + hz : "Damped mode at " + rpm + ": " + hz) +
               (std::isfinite(zeta[b]) ? ", zeta " + shortNumber(zeta[b], 4) : "") +
