@@ -88,11 +88,16 @@ class ArnoldiSolver : public Spectra::GenEigsBase<ShiftInvertOp, Spectra::Identi
 };
 
 /// theta = 0.5 (1/(s - sigma) + 1/(s - conj sigma)) has two solutions s; the eigenvalue is
-/// the one whose residual |Q(s) x| is smaller.
+/// the one whose residual |Q(s) x| is smaller. A real theta belongs to both s and conj(s) when
+/// those are complex (e.g. |s| = |sigma| for an imaginary shift): its Ritz vectors are then real
+/// mixtures of the two eigenvectors and cannot tell them apart, so the root with Im s > 0 is
+/// returned (its conjugate is the same mode) and Newton's refinement separates the vector.
 Complex eigenvalueOfTheta(const Quadratic& q, Complex theta, Complex sigma, const Eigen::VectorXcd& x) {
   const double si = sigma.imag();
   const Complex half = 0.5 / theta, root = 0.5 * std::sqrt(1.0 - 4.0 * si * si * theta * theta) / theta;
   const Complex a = sigma.real() + half + root, b = sigma.real() + half - root;
+  if (std::fabs(theta.imag()) <= 1e-9 * std::abs(theta) && std::fabs(a.imag()) > 1e-9 * std::abs(a))
+    return a.imag() > 0.0 ? a : b;
   const Eigen::VectorXcd kx = q.K * x, cx = q.C * x, mx = q.M * x;
   const double ra = (kx + a * cx + (a * a) * mx).norm(), rb = (kx + b * cx + (b * b) * mx).norm();
   return ra <= rb ? a : b;
@@ -147,6 +152,22 @@ double backwardError(const Quadratic& q, const Eigenpair& physical) {
   return scaledBackwardError(q, {physical.s, physical.x.cwiseQuotient(q.scale)});
 }
 
+double roundoffBound(const Quadratic& q, const Eigenpair& physical) {
+  const Eigen::VectorXcd x = physical.x.cwiseQuotient(q.scale);
+  const Complex s = physical.s;
+  const Eigen::VectorXd ax = x.cwiseAbs();
+  auto absForm = [&ax](const SparseC& a) {
+    double sum = 0.0;
+    for (int col = 0; col < a.outerSize(); ++col)
+      for (SparseC::InnerIterator it(a, col); it; ++it) sum += ax(it.row()) * std::abs(it.value()) * ax(col);
+    return sum;
+  };
+  const double as = std::abs(s);
+  const double num = absForm(q.K) + as * absForm(q.C) + as * as * absForm(q.M);
+  const Complex den = x.dot(q.C * x + (2.0 * s) * (q.M * x));
+  return std::abs(den) > 0.0 ? 4.0 * 0x1p-53 * num / std::abs(den) : INFINITY;
+}
+
 namespace {
 double scaledBackwardError(const Quadratic& q, const Eigenpair& e) {
   const Eigen::VectorXcd& x = e.x;
@@ -177,11 +198,12 @@ bool polishScaled(const Quadratic& q, Eigenpair& e, int max_steps, double tol) {
     e.x = u / d;
     const double rel = std::abs(step) / std::abs(e.s);
     if (rel <= tol) return true;
-    // quadratic convergence has ended in round-off: the steps no longer shrink
-    if (it >= 2 && rel > 0.25 * last) return rel <= 1e-8;
+    // quadratic convergence has ended in round-off (the steps no longer shrink): the pair is
+    // as accurate as the matrices allow; the caller verifies its backward error
+    if (it >= 2 && rel > 0.25 * last) return rel <= 1e-5;
     last = rel;
   }
-  return last <= 1e-8;
+  return last <= 1e-5;
 }
 
 }  // namespace

@@ -64,4 +64,12 @@ bool polishEigenpair(const Quadratic& q, Eigenpair& e, int max_steps = 12, doubl
 
 double backwardError(const Quadratic& q, const Eigenpair& e);
 
+/// First-order bound on |ds| [rad/s] from round-off in the matrices themselves: every entry
+/// perturbed by 4 u (u = 2^-53; assembly, equilibration and the band LU each round it):
+/// 4 u (|x|^H |K| |x| + |s| |x|^H |C| |x| + |s|^2 |x|^H |M| |x|) / |x^H Q'(s) x|, right vector
+/// on both sides (an estimate where left and right vectors differ). The low eigenvalues of a
+/// finely divided beam are ill-conditioned this way: the bound grows with the element count
+/// roughly as its fourth power.
+double roundoffBound(const Quadratic& q, const Eigenpair& e);
+
 }  // namespace whirl::plugins::state_space

@@ -81,8 +81,9 @@ class Search {
 
  private:
   struct Found {
-    Complex s;    // the reported eigenvalue (Im s > 0)
-    Eigenpair e;  // in the problem's own form
+    Complex s;         // the reported eigenvalue (Im s > 0)
+    Eigenpair e;       // in the problem's own form
+    double roundoff;   // bound on |ds| from round-off [rad/s]
   };
 
   static std::string shortText(double v) {
@@ -227,7 +228,7 @@ void Search::keep(const Eigenpair& e, const Quadratic& q) {
     out_.warnings.push_back(w.str());
     return;
   }
-  found_.push_back({s, e});
+  found_.push_back({s, e, roundoffBound(q, e)});
 }
 
 DampedMode Search::mode(const Found& f) const {
@@ -237,6 +238,7 @@ DampedMode Search::mode(const Found& f) const {
   m.zeta = -f.s.real() / m.nu;
   m.eigenvalue = f.s;
   m.log_decrement = logDecrement(m.zeta);
+  m.error_estimate = f.roundoff;  // of |s| (|d|s|| <= |ds|); the FE discretisation error is not in it
   const auto& rows = sys_.dofs();
   Eigen::VectorXcd shape(Eigen::Index(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -1,8 +1,13 @@
-// Performance targets of the damped analyses (issue 4), one core, on the 32-segment sample
-// rotor (models/tonnesen_lund) with its two bearings replaced by 8-coefficient damped,
+// Performance targets of the damped analyses (issues 4 and 16), one core, on the 32-segment
+// sample rotor (models/tonnesen_lund) with its two bearings replaced by 8-coefficient damped,
 // cross-coupled linear bearings:
 //   UnbalanceResponse200Speeds  <= 20 ms   (Level I built inside the timed loop)
 //   DampedModesTwoWindows50Speeds/seed_newton, /state_space  <= 100 ms each
+// and the exact (unreduced) state space alone (Level II built outside the timed loop, the
+// strategy does not use it):
+//   StateSpaceSampleRotor6Modes        <= 5 ms    one speed, 6 modes (8000 rpm, 40-300 Hz)
+//   StateSpaceTwoDisk48Elements6Modes  <= 4 ms    48 uniform elements, two disks, 6 modes
+//   StateSpace1000Elements10Modes      <= 100 ms  1000 elements, 10 modes
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -89,6 +94,81 @@ void DampedModesTwoWindows50Speeds(benchmark::State& state, const std::string& k
 }
 BENCHMARK_CAPTURE(DampedModesTwoWindows50Speeds, seed_newton, std::string("seed_newton"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(DampedModesTwoWindows50Speeds, state_space, std::string("state_space"))->Unit(benchmark::kMillisecond);
+
+/// A uniform steel shaft of `n` segments (1 element each) with two disks and two damped,
+/// cross-coupled bearings, SI.
+std::string uniformRotorToml(int n, double length) {
+  const double l = length / n;
+  std::string t = "[model]\nname = \"bench\"\nunits = \"si\"\n[[material]]\nname = \"steel\"\ndensity = 7850.0\n"
+                  "elastic_modulus = 2.1e11\nshear_modulus = 8.1e10\n[[segment]]\nlength = " +
+                  std::to_string(l) + "\nouter_diameter = 0.05\ncount = " + std::to_string(n) + "\n";
+  for (int d : {n / 3, 2 * n / 3})
+    t += "[[disk]]\nstation = " + std::to_string(d + 1) + "\nmass = 15.0\npolar_inertia = 0.12\ntransverse_inertia = 0.06\n";
+  for (int b : {n / 12, n - n / 12})
+    t += "[[bearing]]\nstation = " + std::to_string(b + 1) +
+         "\nmodel = \"linear\"\nkxx = 3e7\nkyy = 2e7\nkxy = 4e6\nkyx = -4e6\nbxx = 4000.0\nbyy = 3000.0\n";
+  for (int a : {n / 12, n / 3, 2 * n / 3, n - n / 12})
+    t += "[[action]]\nstation = " + std::to_string(a + 1) + "\ncapability = [\"force\"]\n";
+  return t;
+}
+
+/// The state space alone at one speed over one window, on a rotor read from `toml`.
+void stateSpaceOnce(benchmark::State& state, const RotorModel& model, int elements_per_segment, double rpm,
+                    double f_lo, double f_hi, int modes) {
+  const auto element = registry().make<ElementTransfer>("euler_distributed", {}, Units(), "bench");
+  std::vector<std::unique_ptr<BearingImpedance>> bearings;
+  std::vector<BearingPlacement> placed;
+  for (const auto& b : model.bearings) {
+    bearings.push_back(registry().make<BearingImpedance>(b.model, b.params, model.units, "bench"));
+    placed.push_back({b.name, b.station, bearings.back().get()});
+  }
+  const auto strategy = registry().make<DampedEigenStrategy>(
+      "state_space", params({{"elements_per_segment", std::to_string(elements_per_segment)}}), Units(), "bench");
+  const LevelOne l1(model, *element, 2 * kPi * rpm / 60);
+  const LevelTwo l2(l1, placed);
+  DampedModeRequest rq;
+  rq.speeds = {2 * kPi * rpm / 60};
+  rq.windows = {{2 * kPi * f_lo, 2 * kPi * f_hi}};
+  rq.modes = modes;
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const auto run = dampedModes(l2, *element, *strategy, rq);
+    found = run.modes.size();
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["modes"] = double(found);
+}
+
+void StateSpaceSampleRotor6Modes(benchmark::State& state) {
+  Fixture& f = fixture();
+  const auto strategy = registry().make<DampedEigenStrategy>("state_space", {}, Units(), "bench");
+  const LevelOne l1(f.model, *f.element, 2 * kPi * 300);
+  const LevelTwo l2(l1, f.placements());
+  DampedModeRequest rq;
+  rq.speeds = {2 * kPi * 8000 / 60};
+  rq.windows = {{2 * kPi * 40, 2 * kPi * 300}};
+  rq.modes = 6;
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const auto run = dampedModes(l2, *f.element, *strategy, rq);
+    found = run.modes.size();
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["modes"] = double(found);
+}
+BENCHMARK(StateSpaceSampleRotor6Modes)->Unit(benchmark::kMillisecond);
+
+void StateSpaceTwoDisk48Elements6Modes(benchmark::State& state) {
+  static const RotorModel model = readModelText(uniformRotorToml(48, 1.5), "bench48.toml");
+  stateSpaceOnce(state, model, 1, 6000, 10, 400, 6);
+}
+BENCHMARK(StateSpaceTwoDisk48Elements6Modes)->Unit(benchmark::kMillisecond);
+
+void StateSpace1000Elements10Modes(benchmark::State& state) {
+  static const RotorModel model = readModelText(uniformRotorToml(1000, 3.0), "bench1000.toml");
+  stateSpaceOnce(state, model, 1, 3000, 5, 400, 10);
+}
+BENCHMARK(StateSpace1000Elements10Modes)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 
 #include "DampedTestSupport.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/io/ModelReader.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -454,4 +455,43 @@ TEST(DampedCrossCheck, DisagreementBeyondTheDefinitionsIsAWarning) {
   EXPECT_NE(bundled.find("Cross-check: seed_newton against state_space"), std::string::npos) << bundled;
   EXPECT_EQ(bundled.find("warning: cross-check: "), std::string::npos) << bundled;
   fs::remove_all(dir);
+}
+
+// The exact state space is complete: one wide window (1-1000 Hz) on the sample rotor with
+// damped, cross-coupled, anisotropic bearings at 8000 rpm holds the same modes as narrow windows
+// around each of them (eigenvalues to 1e-9), and every mode is verified (finite, bounded
+// round-off estimate).
+TEST(DampedStateSpace, WideWindowFindsWhatNarrowWindowsFind) {
+  const RotorModel m = readModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/tonnesen_lund/model.toml");
+  auto el = test::element("euler_distributed");
+  const auto b1 = test::linearBearing(test::params(
+      {{"kxx", "1.4e8"}, {"kyy", "1.1e8"}, {"kxy", "2e7"}, {"kyx", "-1.5e7"}, {"bxx", "6e4"}, {"byy", "5e4"}}));
+  const auto b2 = test::linearBearing(test::params(
+      {{"kxx", "1.3e8"}, {"kyy", "1.2e8"}, {"kxy", "1.5e7"}, {"kyx", "-1e7"}, {"bxx", "5e4"}, {"byy", "4.5e4"}}));
+  const LevelOne l1(m, *el, 2 * kPi * 1000);
+  const LevelTwo l2(l1, {{"B1", m.bearings[0].station, b1.get()}, {"B2", m.bearings[1].station, b2.get()}});
+  const auto ss = test::damped("state_space");
+  const double spin = 2 * kPi * 8000 / 60;
+  const auto wide = modes(l2, *el, *ss, spin, {{1.0, 1000.0}}, 9, 40);
+  ASSERT_GE(wide.modes.size(), 8u) << joined(wide.warnings);
+  for (const auto& w : wide.warnings) EXPECT_EQ(w.find("not searched completely"), std::string::npos) << w;
+  for (const auto& md : wide.modes) {
+    const double f = md.mode.nu / (2 * kPi);
+    const auto narrow = modes(l2, *el, *ss, spin, {{0.97 * f, 1.03 * f}}, 9, 4);
+    const DampedModeResult* same = nullptr;
+    for (const auto& n : narrow.modes)
+      if (std::abs(n.mode.eigenvalue - md.mode.eigenvalue) <= 1e-9 * md.mode.nu) same = &n;
+    std::string got;
+    for (const auto& n : narrow.modes) got += " " + text(n.mode.nu / (2 * kPi)) + "/" + text(n.mode.zeta);
+    EXPECT_NE(same, nullptr) << f << " Hz (zeta " << md.mode.zeta << "): not found again in [" << 0.97 * f << ", "
+                             << 1.03 * f << "] Hz; found" << got << joined(narrow.warnings);
+    EXPECT_TRUE(std::isfinite(md.mode.error_estimate) && md.mode.error_estimate < 1e-6 * md.mode.nu) << f;
+  }
+  // and each narrow window holds nothing the wide one missed
+  for (std::size_t i = 0; i + 1 < wide.modes.size(); ++i) {
+    const double a = wide.modes[i].mode.nu / (2 * kPi), b = wide.modes[i + 1].mode.nu / (2 * kPi);
+    if (b / a < 1.02) continue;
+    const auto between = modes(l2, *el, *ss, spin, {{1.001 * a, 0.999 * b}}, 9, 1);
+    EXPECT_TRUE(between.modes.empty()) << "a mode between " << a << " and " << b << " Hz the wide window missed";
+  }
 }

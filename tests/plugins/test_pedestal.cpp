@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include "TestSupport.hpp"
+#include "whirl/rotor/DampedAnalysis.hpp"
 #include "whirl/rotor/LateralModes.hpp"
 #include "whirl/rotor/LevelTwo.hpp"
 #include "whirl/rotor/Pedestal.hpp"
@@ -152,4 +153,43 @@ TEST(Pedestal, MassivePedestalWholeRotorFindsTheModesAndNoPole) {
   auto count = [&](double nu) { return system.negativeEigenvalues({0.0, nu, Whirl::Forward}, ws); };
   EXPECT_EQ(count(nq.nu_max) - count(nq.nu_min), 3);
   EXPECT_EQ(count(cs.pole() * 1.001) - count(cs.pole() * 0.999), 0);
+}
+
+// The state space keeps the pedestals as degrees of freedom: in one wide window it finds all
+// three exact modes (massless shaft: the Hermite elements are exact) and nothing at the series
+// pole; with light damping the same modes, damped, still every one.
+TEST(Pedestal, StateSpaceFindsEveryModeOnMassivePedestalsInOneWideWindow) {
+  const JeffcottOnPedestals cs;
+  RotorModel r = cs.model();
+  for (int st : {0, 2}) r.actions.push_back(ActionStation{st, false, true, false});
+  auto el = test::element("euler_distributed", test::params({{"rotary_correction", "false"}}));
+  const LevelOne l1(r, *el, 2 * kPi * 500);
+  const auto exact = cs.exactModes();
+  for (double b : {0.0, 200.0}) {
+    SCOPED_TRACE("bearing damping " + std::to_string(b));
+    const auto bearing = test::registry().make<BearingImpedance>(
+        "linear", test::params({{"k", std::to_string(cs.kb)}, {"b", std::to_string(b)}}), Units(), "b");
+    PedestalProperties p = cs.pedestal();
+    p.b = 0.5 * b;
+    const PedestalBearing pb(*bearing, p);
+    const LevelTwo l2(l1, {{"L", 0, &pb}, {"R", 2, &pb}});
+    DampedModeRequest rq;
+    rq.speeds = {0.0};
+    rq.windows = {{2 * kPi * 1, 2 * kPi * 1000}};
+    rq.modes = 3;
+    rq.backward = false;
+    const auto strategy = test::registry().make<DampedEigenStrategy>("state_space", {}, Units(), "ss");
+    const auto run = dampedModes(l2, *el, *strategy, rq);
+    std::string warned;
+    for (const auto& w : run.warnings) warned += "\n  " + w;
+    ASSERT_EQ(run.modes.size(), exact.size()) << "pole at " << cs.pole() << " rad/s" << warned;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      // undamped: exact to round-off; lightly damped (zeta ~ 1e-3, not proportional): the
+      // frequencies move at second order in the damping, 5.3e-6 measured here
+      const double zeta = run.modes[i].mode.zeta, tol = b == 0.0 ? 1e-9 : 2e-5;
+      EXPECT_NEAR(run.modes[i].mode.nu / exact[i], 1.0, tol) << i;
+      if (b == 0.0) EXPECT_NEAR(zeta, 0.0, 1e-9) << i;
+      else EXPECT_GT(zeta, 1e-4) << i;
+    }
+  }
 }
