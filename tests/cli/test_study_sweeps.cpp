@@ -3,6 +3,8 @@
 // own section over the shared defaults without overwriting each other's results.
 #include <gtest/gtest.h>
 
+#include "whirl/rotor/analyses/DampedTables.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -265,7 +267,8 @@ TEST(StudyLevelTwo, MovedBearingAppliesToDampedAnalyses) {
   ASSERT_GE(m.rows.size(), 2u);
   expectSameNumbers(m, table(built_in, "damped_modes"));
   // and it is not the unmoved rotor
-  const auto a = column(m, 4), b = column(table(plain, "damped_modes"), 4);  // |s| / 2pi [Hz]
+  const int abs_s = whirl::tables::damped_modes::AbsS;  // |s| / 2pi [Hz]
+  const auto a = column(m, abs_s), b = column(table(plain, "damped_modes"), abs_s);
   ASSERT_FALSE(a.empty());
   ASSERT_FALSE(b.empty());
   EXPECT_GT(std::fabs(a[0] / b[0] - 1.0), 1e-3);

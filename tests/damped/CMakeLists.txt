@@ -1,6 +1,7 @@
 # Damped analyses (issue 4): unbalance and asynchronous response, damped modes and stability
 # with the two damped eigen strategies (seed_newton, state_space), damped critical speeds.
 whirl_add_test(test_damped
+  test_damped_campbell.cpp
   test_damped_columns.cpp
   test_damped_modes.cpp
   test_damped_response.cpp

@@ -26,7 +26,7 @@ TableSpecPtr modeSpec(const std::string& name, const std::string& title, bool sy
   ColumnSpec speed = synchronous ? valueColumn("speed", ColumnUnit::fixed("rpm"), 8, true)
                                  : keyColumn("speed", ColumnUnit::fixed("rpm"), 8);
   return declareTable(name, title,
-                      {methodColumn("strategy"), speed, keyColumn("window"), keyColumn("whirl"),
+                      {methodColumn("strategy"), speed, keyColumn("window"), keyColumn("whirl"), infoColumn("orbit"),
                        valueColumn("|s| / 2pi", hz, 9, true), valueColumn("Im s / 2pi", hz, 9, true),
                        valueColumn("Re s", ColumnUnit::fixed("1/s"), 6), valueColumn("zeta", none, 6, true),
                        valueColumn("log decrement", none, 6), infoColumn("stability"), valueColumn("seed nu_a", hz, 9),
@@ -123,6 +123,26 @@ const char* stability(double zeta, double neutral) {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One row per mode; a NaN cell is a blank (CSV), null (JSON).
+/// The direction of whirl of a mode from its orbits at the action stations (deflections whose
+/// major radius is at least 1e-3 of the largest): "forward" or "backward" if every one whirls
+/// that way (|minor| > 1e-6 major), "mixed" otherwise (some each way, or a straight line).
+std::string orbitDirection(const DampedModeResult& m) {
+  double big = 0.0;
+  for (std::size_t i = 0; i < m.orbits.size(); ++i)
+    if (!m.dofs[i].slope) big = std::max(big, m.orbits[i].major);
+  int forward = 0, backward = 0, other = 0;
+  for (std::size_t i = 0; i < m.orbits.size(); ++i) {
+    const Orbit& o = m.orbits[i];
+    if (m.dofs[i].slope || !(o.major >= 1e-3 * big)) continue;
+    if (o.minor > 1e-6 * o.major) ++forward;
+    else if (o.minor < -1e-6 * o.major) ++backward;
+    else ++other;
+  }
+  if (forward > 0 && backward == 0 && other == 0) return "forward";
+  if (backward > 0 && forward == 0 && other == 0) return "backward";
+  return "mixed";
+}
+
 void addModeRows(Table& t, const std::string& key, const DampedModeRun& run, const Units& u, double neutral) {
   for (const auto& m : run.modes) {
     const DampedMode& d = m.mode;
@@ -130,7 +150,7 @@ void addModeRows(Table& t, const std::string& key, const DampedModeRun& run, con
     const bool seed = std::isfinite(d.system_damping);
     const double c = seed ? u.fromSI(Quantity::Damping, d.system_damping) : kNaN;
     t.rows.push_back({key, radPerSecToRpm(d.spin), long(m.window + 1), std::string(problemName(m.problem)),
-                      radPerSecToHz(std::abs(d.eigenvalue)), radPerSecToHz(d.eigenvalue.imag()), d.eigenvalue.real(),
+                      orbitDirection(m), radPerSecToHz(std::abs(d.eigenvalue)), radPerSecToHz(d.eigenvalue.imag()), d.eigenvalue.real(),
                       d.zeta, d.log_decrement, std::string(stability(d.zeta, neutral)), seed ? radPerSecToHz(d.nu) : kNaN,
                       c, seed ? d.d_check : kNaN, radPerSecToHz(d.error_estimate)});
   }

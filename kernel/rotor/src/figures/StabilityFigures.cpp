@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "Figures.hpp"
 #include "whirl/rotor/analyses/DampedTables.hpp"
@@ -161,6 +162,61 @@ Figure versusSpeed(const Table& t, int column, const std::string& name, const st
   return f;
 }
 
+/// The damped Campbell diagram: the damped natural frequency Im s / 2pi of every tracked mode
+/// against speed, the line style by the mode's orbit direction (forward solid, backward dashed,
+/// mixed dotted: the direction most of its points have), the points coloured by log decrement
+/// (red: unstable), and the 1x order line. Drawn when the table has more than one speed.
+std::optional<Figure> dampedCampbell(const Table& t) {
+  using namespace tables::damped_modes;
+  const int sp = requireColumn(t, Speed), im = requireColumn(t, ImS), orbit = requireColumn(t, Orbit),
+            ld = requireColumn(t, LogDecrement);
+  const auto speeds = columnValues(t, sp, allRows(t));
+  const auto [lo, hi] = std::minmax_element(speeds.begin(), speeds.end());
+  if (speeds.empty() || !(*hi > *lo)) return std::nullopt;
+  Figure f{figureName("damped_campbell", t), "Damped Campbell diagram", "speed [rpm]",
+           "damped natural frequency Im s / 2pi [Hz]", false, false, false, {}, {},
+           "Every damped mode of the run followed across speeds (as in the stability figures), at its damped natural "
+           "frequency Im s / 2pi; solid: forward whirl, dashed: backward whirl, dotted: mixed (the direction of the "
+           "orbits at the action stations, most of the mode's points); dots coloured by logarithmic decrement (green: "
+           "stable, amber: 0, red: unstable); grey: the 1x order line (frequency = speed)."};
+  double top = 0.0, dmin = 0.0, dmax = 0.0;
+  for (const Track& tr : modeTracks(t)) {
+    Series s{"", {}, {}, "", {}};
+    int forward = 0, backward = 0;
+    for (std::size_t i = 0; i < tr.rows.size(); ++i) {
+      const auto& row = t.rows[tr.rows[i]];
+      if (i > 0 && tr.speeds[i] != tr.speeds[i - 1] + 1) {
+        s.x.push_back(std::nan(""));
+        s.y.push_back(std::nan(""));
+        s.z.push_back(std::nan(""));
+      }
+      s.x.push_back(number(row[std::size_t(sp)]));
+      s.y.push_back(number(row[std::size_t(im)]));
+      s.z.push_back(number(row[std::size_t(ld)]));
+      top = std::max(top, s.y.back());
+      if (std::isfinite(s.z.back())) dmin = std::min(dmin, s.z.back()), dmax = std::max(dmax, s.z.back());
+      const std::string o = text(row[std::size_t(orbit)]);
+      forward += o == "forward";
+      backward += o == "backward";
+    }
+    const int n = int(tr.rows.size());
+    const char* dash = 2 * forward > n ? "1" : (2 * backward > n ? "2" : "3");
+    s.title = modeName(t, tr);  // "window 1, forward, mode 2"; a coupled problem's modes get their orbit
+    if (whirlOf(t, tr.rows.front()) == "coupled")
+      s.title += 2 * forward > n ? " (forward)" : (2 * backward > n ? " (backward)" : " (mixed)");
+    s.style = std::string("linespoints lw 1.5 pt 7 ps 1.1 dt ") + dash + " palette";
+    f.series.push_back(std::move(s));
+  }
+  const double range = std::max({std::fabs(dmin), dmax, 1e-3});  // symmetric: amber is log dec 0
+  f.series.push_back(Series{"1x order", {*lo, *hi}, {*lo / 60.0, *hi / 60.0}, "lines lw 1.5 dt 4 lc rgb '#606060'", {}});
+  f.commands = {"set key outside top center horizontal box opaque font ',10'",
+                "set cbrange [" + shortNumber(-range, 6) + ":" + shortNumber(range, 6) + "]",
+                "set cblabel 'log decrement [-]'", "set palette defined (0 '#d62728', 0.5 '#ffbf00', 1 '#2ca02c')",
+                "set xrange [" + shortNumber(*lo, 12) + ":" + shortNumber(*hi, 12) + "]",
+                "set yrange [0:" + shortNumber(1.05 * std::max(top, 1e-9), 8) + "]"};
+  return f;
+}
+
 /// The rows of one damped mode in a shapes table: consecutive rows of one |s| / 2pi and speed,
 /// each action DOF once.
 std::vector<std::vector<std::size_t>> shapeBlocks(const Table& t) {
@@ -286,6 +342,7 @@ std::vector<Figure> dampedModeFigures(const FigureInput& in) {
                               "damping ratio zeta [-]"));
     out.push_back(versusSpeed(*t, tables::damped_modes::LogDecrement, "stability_log_decrement",
                               "Stability: logarithmic decrement versus speed", "log decrement [-]"));
+    if (auto campbell = dampedCampbell(*t)) out.push_back(std::move(*campbell));
   }
   for (const Table* t : in.results.tablesOf(tables::damped_shapes::spec()))
     if (!t->rows.empty())

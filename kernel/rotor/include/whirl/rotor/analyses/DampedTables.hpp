@@ -17,10 +17,12 @@ namespace whirl::tables {
 /// - Zeta = -Re s / |s|, LogDecrement = 2 pi zeta / sqrt(1 - zeta^2);
 /// - SeedNu "seed nu_a" [Hz], SystemDamping "seed c_a", DCheck: the seed's own quantities,
 ///   blank (NaN) for a strategy that has no system damping c_a (state_space).
-/// Speed: the spin speed (damped_critical_speeds: the mode's own critical speed).
+/// Speed: the spin speed (damped_critical_speeds: the mode's own critical speed). Whirl: the
+/// problem solved (forward, backward: isotropic bearings; coupled: anisotropic); Orbit: the
+/// mode's direction of whirl from its orbits at the action stations (orbitDirection).
 namespace damped_modes {
 enum Column {
-  Strategy, Speed, Window, Whirl, AbsS, ImS, ReS, Zeta, LogDecrement, Stability, SeedNu, SystemDamping, DCheck,
+  Strategy, Speed, Window, Whirl, Orbit, AbsS, ImS, ReS, Zeta, LogDecrement, Stability, SeedNu, SystemDamping, DCheck,
   ErrorEstimate
 };
 WHIRL_API const TableSpecPtr& spec();          ///< damped_modes
