@@ -27,6 +27,7 @@ whirl_add_test(test_numerics
   plugins/test_euler_beam.cpp
   plugins/test_gyroscopic.cpp
   plugins/test_search.cpp
+  plugins/test_spline_estimate.cpp
   plugins/test_robustness.cpp)
 
 # Shared objects the loader tests must refuse (built outside the plugin folder).

@@ -52,7 +52,7 @@ TEST(NewtonSearch, ReachesAnalyticFrequenciesToTenDigits) {
 // 4-point natural splines through the grid values) is only about second-order accurate in
 // the spacing because of the natural end conditions of each local window. Stated accuracy
 // (docs/theory.md): relative error <= 2e-3 at ratio 1.10 and <= 5e-4 at ratio 1.05, and
-// every root's error estimate bounds its actual error within a factor of 3.
+// every root's error estimate bounds its actual error (tests/plugins/test_spline_estimate.cpp).
 TEST(SplineSearch, AgreesWithNewtonWithinItsStatedAccuracy) {
   const RotorModel m = pinned(3);
   const double lo = 0.7 * pinnedOmega(1), hi = 1.2 * pinnedOmega(4);
@@ -67,7 +67,7 @@ TEST(SplineSearch, AgreesWithNewtonWithinItsStatedAccuracy) {
     for (std::size_t i = 0; i < ref.size(); ++i) {
       const double err = std::fabs(spl[i].frequency - ref[i].frequency);
       EXPECT_LT(err / ref[i].frequency, accuracy) << "ratio " << ratio << " mode " << i + 1;
-      EXPECT_LT(err, 3.0 * spl[i].error_estimate) << "ratio " << ratio << " mode " << i + 1;
+      EXPECT_LE(err, spl[i].error_estimate) << "ratio " << ratio << " mode " << i + 1;
     }
   }
 }
@@ -110,6 +110,6 @@ TEST(Search, BothMethodsGiveTheSameCriticalSpeedsOnTheSampleRotor) {
   ASSERT_EQ(b.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_LT(std::fabs(a[i].spin - b[i].spin) / a[i].spin, 2e-3);  // grid ratio 1.09
-    EXPECT_LT(std::fabs(a[i].spin - b[i].spin), 3 * b[i].error_estimate);
+    EXPECT_LE(std::fabs(a[i].spin - b[i].spin), b[i].error_estimate);
   }
 }
