@@ -57,6 +57,10 @@ target_link_libraries(test_study PRIVATE whirl_app)
 whirl_add_test(test_study_report cli/test_study_report.cpp cli/test_study_inputs.cpp)
 target_link_libraries(test_study_report PRIVATE whirl_app)
 
+# issue 17: hostile model and study inputs give one InputError with file, line, key, value, range
+whirl_add_test(test_hostile_input cli/test_hostile_input.cpp)
+target_link_libraries(test_hostile_input PRIVATE whirl_app)
+
 if(WHIRL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   # whirl_add_benchmark(<name> <sources...>): a Google Benchmark target (not run by CTest).

@@ -75,7 +75,7 @@ int EulerDistributedElement::pieces(const SegmentSection& s, double nu_max) cons
   const double lateral = s.EI > 0.0 ? std::sqrt(std::sqrt(nu_max * nu_max * s.mu / s.EI)) * s.length : 0.0;
   const double torsional = s.GJ > 0.0 ? nu_max * std::sqrt(s.rhoJ / s.GJ) * s.length : 0.0;
   const double phase = std::max(lateral, torsional);
-  return std::max(1, int(std::ceil(phase / max_phase_)));
+  return boundedPieces(phase / max_phase_);
 }
 
 Matrix4d EulerDistributedElement::lateralTransfer(const SegmentSection& s, double l,

@@ -83,7 +83,7 @@ TEST(ModelReader, ErrorsNameFileLineAndKey) {
                   "[[disk]]\nstation = 1\nmass = -3\n", "bad.toml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "bad.toml:12: key 'disk[1].mass' = -3 must be >= 0");
+    EXPECT_STREQ(e.what(), "bad.toml:12: key 'disk[1].mass' = -3 must be >= 0; valid: [0, 10000000] kg");
   }
   EXPECT_THROW(readModelText("[model]\nunits = \"si\"\n", "none.toml"), InputError);  // no segments
 }
@@ -100,8 +100,8 @@ TEST(ModelReader, NumbersMustBeFinite) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(message("length = inf\n"), "f.toml:9: key 'segment[1].length' must be finite");
-  EXPECT_EQ(message("length = 1\n[[disk]]\nstation = 1\ncg_offset = nan\n"), "f.toml:12: key 'disk[1].cg_offset' must be finite");
+  EXPECT_EQ(message("length = inf\n"), "f.toml:9: key 'segment[1].length' = inf must be finite; valid: [1e-06, 1000] m");
+  EXPECT_EQ(message("length = 1\n[[disk]]\nstation = 1\ncg_offset = nan\n"), "f.toml:12: key 'disk[1].cg_offset' = nan must be finite; valid: [-100, 100] m");
   // the messages keep writing numbers with 17 significant digits
-  EXPECT_EQ(message("length = -0.1\n"), "f.toml:9: key 'segment[1].length' = -0.10000000000000001 must be positive");
+  EXPECT_EQ(message("length = -0.1\n"), "f.toml:9: key 'segment[1].length' = -0.10000000000000001 must be positive; valid: [1e-06, 1000] m");
 }

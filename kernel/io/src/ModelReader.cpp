@@ -1,8 +1,11 @@
 #include "whirl/io/ModelReader.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <optional>
 
+#include "ModelKeys.hpp"
 #include "TomlTable.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/core/NumberText.hpp"
@@ -12,6 +15,14 @@ namespace whirl {
 namespace {
 
 using io::TomlTable;
+
+/// The number `key` of a table of kind `table` ("segment"), in SI, checked against its
+/// declared range (ModelKeys.cpp); `fallback_si` if absent, InputError if absent without one.
+double value(TomlTable& r, const char* table, const std::string& key, const Units& u,
+             std::optional<double> fallback_si = std::nullopt) {
+  const ParamSpec& spec = io::modelKey(std::string(table) + "." + key);
+  return fallback_si ? r.real(key, spec, u, *fallback_si) : r.real(key, spec, u);
+}
 
 /// Every table of the array `[[key]]`, in the file's order, as "key[i]" (1-based index).
 template <class Read>
@@ -24,6 +35,23 @@ void eachTable(const toml::array* tables, const std::string& key, const std::str
     read(r, index);
   }
 }
+
+/// Where each value of one key was first given, to refuse a second table with the same one.
+class FirstSeen {
+ public:
+  explicit FirstSeen(std::string what) : what_(std::move(what)) {}
+  /// InputError at `key` of `r` if `value` was given before ("= 'left' is already the name of
+  /// bearing[1] (m.toml:30)"), else remembers it.
+  void check(const TomlTable& r, const std::string& key, const std::string& value, const std::string& shown,
+             const std::string& advice) {
+    const auto [it, fresh] = seen_.emplace(value, r.keyName(key) + " at " + r.where());
+    if (!fresh) r.fail(key, "= " + shown + " is already " + what_ + " of " + it->second + "; " + advice);
+  }
+
+ private:
+  std::string what_;
+  std::map<std::string, std::string> seen_;
+};
 
 /// [model]: name, kind, unit system and gravity.
 void readHead(const toml::table& root, const std::string& file, RotorModel& m) {
@@ -42,38 +70,87 @@ void readHead(const toml::table& root, const std::string& file, RotorModel& m) {
   }
   const Units base(system);
   double g = kStandardGravitySI;
-  if (model.has("gravity")) g = base.toSI(Quantity::Acceleration, model.positive("gravity"));
+  if (model.has("gravity")) g = value(model, "model", "gravity", base);
   m.units = Units(system, g);
   model.finish({"name", "kind", "units", "gravity"});
 }
 
-void readSegments(const toml::table& root, const std::string& file, RotorModel& m) {
+/// One [[segment]] in SI; its keys are checked, the section it makes in checkSection.
+Segment readSegment(TomlTable& r, const Units& u) {
+  auto q = [&](const char* key, std::optional<double> fallback_si = std::nullopt) {
+    return value(r, "segment", key, u, fallback_si);
+  };
+  constexpr Quantity L = Quantity::Length;
+  Segment s;
+  s.length = q("length");
+  s.outer_diameter = q("outer_diameter");
+  s.inner_diameter = q("inner_diameter", 0.0);
+  if (!(s.inner_diameter < s.outer_diameter))
+    r.fail("inner_diameter", "= " + r.show(u.fromSI(L, s.inner_diameter)) + " must be smaller than outer_diameter");
+  // mass_outer_diameter = 0 makes a massless segment (a Jeffcott shaft)
+  s.mass_outer_diameter = q("mass_outer_diameter", s.outer_diameter);
+  // the default is the smaller of the stiffness inner and the mass outer diameter, as written
+  s.mass_inner_diameter =
+      q("mass_inner_diameter", u.toSI(L, std::min(u.fromSI(L, s.inner_diameter), u.fromSI(L, s.mass_outer_diameter))));
+  if (!(s.mass_inner_diameter <= s.mass_outer_diameter))
+    r.fail("mass_inner_diameter",
+           "= " + r.show(u.fromSI(L, s.mass_inner_diameter)) + " must not exceed mass_outer_diameter");
+  return s;
+}
+
+/// The number of copies of a segment, checked against the count and the rotor's total before
+/// anything is allocated.
+long segmentCount(TomlTable& r, std::size_t before) {
+  const ParamSpec& per = io::modelKey("segment.count");
+  const ParamSpec& all = io::modelKey("rotor.segments");
+  const long count = r.integer("count", 1);
+  if (count < long(per.min) || count > long(per.max))
+    r.fail("count", "= " + std::to_string(count) + " is out of range; valid: " + std::to_string(long(per.min)) + ".." +
+                        std::to_string(long(per.max)));
+  if (double(before) + double(count) > all.max)
+    r.fail("count", "= " + std::to_string(count) + " makes " + std::to_string(before + std::size_t(count)) +
+                        " segments in all; valid: up to " + std::to_string(long(all.max)) + " segments in a rotor");
+  return count;
+}
+
+/// The rotor's length `total` [m] after the segments read so far: too long at once, too
+/// short at the end.
+void checkLength(const TomlTable& r, double total, const Units& u, bool last) {
+  const ParamSpec& spec = io::modelKey("rotor.length");
+  if (total > spec.max || (last && total < spec.min))
+    r.checkRange("length", "the rotor a length of", u.fromSI(Quantity::Length, total), total, spec, u);
+}
+
+/// Reads the segments; returns, per segment, where its diameters were given (for checkSections).
+std::vector<std::string> readSegments(const toml::table& root, const std::string& file, RotorModel& m) {
   const toml::array* segs = io::arrayOfTables(root, "segment", file);
   if (!segs || segs->empty()) throw InputError(file + ": the model has no [[segment]]");
-  const Units& u = m.units;
-  eachTable(segs, "segment", file, [&](TomlTable& r, std::size_t) {
-    Segment s;
-    s.length = u.toSI(Quantity::Length, r.positive("length"));
-    s.outer_diameter = u.toSI(Quantity::Length, r.positive("outer_diameter"));
-    const double id = r.nonNegative("inner_diameter", 0.0);
-    s.inner_diameter = u.toSI(Quantity::Length, id);
-    if (!(s.inner_diameter < s.outer_diameter))
-      r.fail("inner_diameter", "= " + r.show(id) + " must be smaller than outer_diameter");
-    // mass_outer_diameter = 0 makes a massless segment (a Jeffcott shaft)
-    s.mass_outer_diameter = r.has("mass_outer_diameter")
-                                ? u.toSI(Quantity::Length, r.nonNegative("mass_outer_diameter", 0.0))
-                                : s.outer_diameter;
-    const double mid = r.nonNegative(
-        "mass_inner_diameter",
-        std::min(u.fromSI(Quantity::Length, s.inner_diameter), u.fromSI(Quantity::Length, s.mass_outer_diameter)));
-    s.mass_inner_diameter = u.toSI(Quantity::Length, mid);
-    if (!(s.mass_inner_diameter <= s.mass_outer_diameter))
-      r.fail("mass_inner_diameter", "= " + r.show(mid) + " must not exceed mass_outer_diameter");
-    const long count = r.integer("count", 1);
-    if (count < 1) r.fail("count", "= " + std::to_string(count) + " must be >= 1");
+  std::vector<std::string> origins;
+  double total = 0.0;
+  eachTable(segs, "segment", file, [&](TomlTable& r, std::size_t index) {
+    const Segment s = readSegment(r, m.units);
+    const long count = segmentCount(r, m.segments.size());
     r.finish({"length", "outer_diameter", "inner_diameter", "mass_outer_diameter", "mass_inner_diameter", "count"});
-    for (long c = 0; c < count; ++c) m.segments.push_back(s);
+    m.segments.insert(m.segments.end(), std::size_t(count), s);
+    origins.insert(origins.end(), std::size_t(count), r.where() + ": 'segment[" + std::to_string(index) + "]' ");
+    total += double(count) * s.length;
+    checkLength(r, total, m.units, index == segs->size());
   });
+  return origins;
+}
+
+/// Derived section properties of every segment (materials known): EI, GJ > 0, all finite.
+void checkSections(const RotorModel& m, const std::vector<std::string>& origins) {
+  for (int k = 0; k < int(m.segments.size()); ++k) {
+    const SegmentSection s = m.section(k);
+    const bool ok = s.EI > 0.0 && s.GJ > 0.0 && std::isfinite(s.EI) && std::isfinite(s.GJ) &&
+                    std::isfinite(s.mu) && std::isfinite(s.rhoI) && std::isfinite(s.mu * s.length);
+    if (!ok)
+      throw InputError(origins[std::size_t(k)] + "(segment " + std::to_string(k + 1) +
+                       ") has the stiffness EI = " + exact(s.EI) + " N*m^2, GJ = " + exact(s.GJ) +
+                       " N*m^2 and mass " + exact(s.mu * s.length) +
+                       " kg; valid: EI and GJ > 0 and all finite (outer and inner diameter too close?)");
+  }
 }
 
 void readMaterials(const toml::table& root, const std::string& file, RotorModel& m) {
@@ -83,9 +160,9 @@ void readMaterials(const toml::table& root, const std::string& file, RotorModel&
   eachTable(mats, "material", file, [&](TomlTable& r, std::size_t index) {
     Material mat;
     mat.name = r.text("name", "material " + std::to_string(index));
-    mat.density = u.toSI(Quantity::Density, r.positive("density"));
-    mat.E = u.toSI(Quantity::Modulus, r.positive("elastic_modulus"));
-    mat.G = u.toSI(Quantity::Modulus, r.positive("shear_modulus"));
+    mat.density = value(r, "material", "density", u);
+    mat.E = value(r, "material", "elastic_modulus", u);
+    mat.G = value(r, "material", "shear_modulus", u);
     const long first = r.integer("from_segment", index == 1 ? 1 : 0);
     const long lo = m.materials.empty() ? 1 : m.materials.back().first_segment + 2;
     if (index == 1 && first != 1) r.fail("from_segment", "of the first material must be 1");
@@ -106,13 +183,14 @@ void readDisks(const toml::table& root, const std::string& file, RotorModel& m) 
     b.name = r.text("name", "disk " + std::to_string(index));
     b.station = r.station("station", stations);
     if (r.has("mass") && r.has("weight")) r.fail("weight", "conflicts with 'mass': give one");
+    auto q = [&](const char* key) { return value(r, "disk", key, u, 0.0); };
     if (r.has("weight"))
-      b.mass = u.toSI(Quantity::Force, r.nonNegative("weight", 0.0)) / u.gravitySI();
+      b.mass = q("weight") / u.gravitySI();
     else
-      b.mass = u.toSI(Quantity::Mass, r.nonNegative("mass", 0.0));
-    b.polar = u.toSI(Quantity::Inertia, r.nonNegative("polar_inertia", 0.0));
-    b.transverse = u.toSI(Quantity::Inertia, r.nonNegative("transverse_inertia", 0.0));
-    b.cg_offset = u.toSI(Quantity::Length, r.number("cg_offset", 0.0));
+      b.mass = q("mass");
+    b.polar = q("polar_inertia");
+    b.transverse = q("transverse_inertia");
+    b.cg_offset = q("cg_offset");
     r.finish({"name", "station", "mass", "weight", "polar_inertia", "transverse_inertia", "cg_offset"});
     m.bodies.push_back(b);
   });
@@ -125,12 +203,15 @@ std::optional<PedestalProperties> readPedestal(TomlTable& r, const Units& u) {
        {"pedestal_mass", "pedestal_k", "pedestal_b", "pedestal_inertia", "pedestal_k_theta", "pedestal_b_theta"})
     if (r.has(key)) ped = PedestalProperties{};
   if (ped) {
-    ped->mass = u.toSI(Quantity::Mass, r.nonNegative("pedestal_mass", 0.0));
-    ped->k = u.toSI(Quantity::Stiffness, r.positive("pedestal_k"));
-    ped->b = u.toSI(Quantity::Damping, r.nonNegative("pedestal_b", 0.0));
-    ped->inertia = u.toSI(Quantity::Inertia, r.nonNegative("pedestal_inertia", 0.0));
-    ped->k_theta = u.toSI(Quantity::AngularStiffness, r.nonNegative("pedestal_k_theta", 0.0));
-    ped->b_theta = u.toSI(Quantity::AngularDamping, r.nonNegative("pedestal_b_theta", 0.0));
+    auto q = [&](const char* key, std::optional<double> fallback_si = 0.0) {
+      return value(r, "bearing", key, u, fallback_si);
+    };
+    ped->mass = q("pedestal_mass");
+    ped->k = q("pedestal_k", std::nullopt);
+    ped->b = q("pedestal_b");
+    ped->inertia = q("pedestal_inertia");
+    ped->k_theta = q("pedestal_k_theta");
+    ped->b_theta = q("pedestal_b_theta");
   }
   return ped;
 }
@@ -139,17 +220,19 @@ std::optional<PedestalProperties> readPedestal(TomlTable& r, const Units& u) {
 void readBearings(const toml::table& root, const std::string& file, RotorModel& m) {
   const Units& u = m.units;
   const int stations = m.stationCount();
+  FirstSeen names("the name");
   eachTable(io::arrayOfTables(root, "bearing", file), "bearing", file, [&](TomlTable& r, std::size_t index) {
     BearingSpec b;
     b.origin = r.where();
     b.name = r.text("name", "B" + std::to_string(index));
+    names.check(r, "name", b.name, "'" + b.name + "'", "every bearing needs a name of its own");
     b.station = r.station("station", stations);
     b.model = r.text("model");
     BearingStatic st;
-    if (r.has("static_k")) st.k = u.toSI(Quantity::Stiffness, r.nonNegative("static_k", 0.0));
-    if (r.has("static_k_theta")) st.k_theta = u.toSI(Quantity::AngularStiffness, r.nonNegative("static_k_theta", 0.0));
-    st.misalignment_x = u.toSI(Quantity::Length, r.number("misalignment_x", 0.0));
-    st.misalignment_y = u.toSI(Quantity::Length, r.number("misalignment_y", 0.0));
+    if (r.has("static_k")) st.k = value(r, "bearing", "static_k", u);
+    if (r.has("static_k_theta")) st.k_theta = value(r, "bearing", "static_k_theta", u);
+    st.misalignment_x = value(r, "bearing", "misalignment_x", u, 0.0);
+    st.misalignment_y = value(r, "bearing", "misalignment_y", u, 0.0);
     b.statics = st;
     b.pedestal = readPedestal(r, u);
     b.params = r.rest();
@@ -163,8 +246,8 @@ void readNominalSprings(const toml::table& root, const std::string& file, RotorM
   eachTable(io::arrayOfTables(root, "nominal_spring", file), "nominal_spring", file, [&](TomlTable& r, std::size_t) {
     NominalSpring k;
     k.station = r.station("station", stations);
-    k.k = u.toSI(Quantity::Stiffness, r.nonNegative("k", 0.0));
-    k.k_theta = u.toSI(Quantity::AngularStiffness, r.nonNegative("k_theta", 0.0));
+    k.k = value(r, "nominal_spring", "k", u, 0.0);
+    k.k_theta = value(r, "nominal_spring", "k_theta", u, 0.0);
     r.finish({"station", "k", "k_theta"});
     m.nominal_springs.push_back(k);
   });
@@ -172,16 +255,19 @@ void readNominalSprings(const toml::table& root, const std::string& file, RotorM
 
 void readConstraints(const toml::table& root, const std::string& file, RotorModel& m) {
   const int stations = m.stationCount();
+  FirstSeen at("the station");
   eachTable(io::arrayOfTables(root, "constraint", file), "constraint", file, [&](TomlTable& r, std::size_t) {
     Constraint c;
     c.station = r.station("station", stations);
+    const std::string st = std::to_string(c.station + 1);
+    at.check(r, "station", st, st, "give one [[constraint]] per station, with all its fixes in 'fix'");
     const auto fixed = r.words("fix");
     if (fixed.empty()) r.fail("fix", "is missing; valid entries: deflection, slope, twist");
     for (const auto& f : fixed) {
-      if (f == "deflection") c.deflection = true;
-      else if (f == "slope") c.slope = true;
-      else if (f == "twist") c.twist = true;
-      else r.fail("fix", "entry '" + f + "' is unknown; valid: deflection, slope, twist");
+      bool* flag = f == "deflection" ? &c.deflection : f == "slope" ? &c.slope : f == "twist" ? &c.twist : nullptr;
+      if (!flag) r.fail("fix", "entry '" + f + "' is unknown; valid: deflection, slope, twist");
+      if (*flag) r.fail("fix", "entry '" + f + "' is given twice; give each once");
+      *flag = true;
     }
     r.finish({"station", "fix"});
     m.constraints.push_back(c);
@@ -214,9 +300,12 @@ void readCapabilities(TomlTable& r, ActionStation& a) {
 
 void readActions(const toml::table& root, const std::string& file, RotorModel& m) {
   const int stations = m.stationCount();
+  FirstSeen at("the station");
   eachTable(io::arrayOfTables(root, "action", file), "action", file, [&](TomlTable& r, std::size_t) {
     ActionStation a;
     a.station = r.station("station", stations);
+    const std::string st = std::to_string(a.station + 1);
+    at.check(r, "station", st, st, "give one [[action]] per station, with all its capabilities");
     readCapabilities(r, a);
     r.finish({"station", "capability", "code"});
     m.actions.push_back(a);
@@ -230,7 +319,7 @@ void readTorsionalSprings(const toml::table& root, const std::string& file, Roto
             [&](TomlTable& r, std::size_t) {
               TorsionalSpring t;
               t.station = r.station("station", stations);
-              t.k = u.toSI(Quantity::AngularStiffness, r.positive("k"));
+              t.k = value(r, "torsional_spring", "k", u);
               r.finish({"station", "k"});
               m.torsional_springs.push_back(t);
             });
@@ -243,8 +332,9 @@ RotorModel parse(const toml::table& root, const std::string& file) {
   RotorModel m;
   m.source = file;
   readHead(root, file, m);
-  readSegments(root, file, m);
+  const auto segment_origins = readSegments(root, file, m);
   readMaterials(root, file, m);
+  checkSections(m, segment_origins);
   readDisks(root, file, m);
   readBearings(root, file, m);
   readNominalSprings(root, file, m);

@@ -16,6 +16,41 @@ namespace whirl {
 
 namespace po = boost::program_options;
 
+namespace {
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+}
+
+/// The line (1-based) of the `nth` (1-based) line of an INI file that assigns `key`
+/// ("section.name"); 0 if not found.
+int iniLine(const std::string& path, const std::string& key, int nth) {
+  std::ifstream in(path);
+  std::string line, section;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const std::string t = trimmed(line.substr(0, line.find('#')));
+    if (!t.empty() && t.front() == '[') {
+      section = trimmed(t.substr(1, t.find(']') - 1));
+      continue;
+    }
+    const auto eq = t.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string name = trimmed(t.substr(0, eq));
+    if ((section.empty() ? name : section + "." + name) == key && --nth == 0) return number;
+  }
+  return 0;
+}
+
+/// "path:line" of the `nth` assignment of `key`, or "path" if the line cannot be found.
+std::string iniWhere(const std::string& path, const std::string& key, int nth) {
+  const int line = iniLine(path, key, nth);
+  return line > 0 ? path + ":" + std::to_string(line) : path;
+}
+
+}  // namespace
+
 void StudySettings::loadIni(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open study file");
@@ -26,10 +61,16 @@ void StudySettings::loadIni(const std::string& path) {
   } catch (const po::error& e) {
     throw InputError(path + ": " + e.what());
   }
+  std::map<std::string, std::string> given;  // key -> its value in this file
   for (const auto& opt : parsed.options) {
+    const std::string value = opt.value.empty() ? "" : opt.value.front();
+    const auto [first, fresh] = given.emplace(opt.string_key, value);
+    if (!fresh)
+      throw InputError(iniWhere(path, opt.string_key, 2) + ": key '" + opt.string_key + "' = '" + value +
+                       "' is given twice in the file (first = '" + first->second + "' at " +
+                       iniWhere(path, opt.string_key, 1) + "); give each key once (a --set overrides the file)");
     if (opt.value.empty()) continue;
-    set(opt.string_key, opt.value.front(), path + ": key '" + opt.string_key + "'",
-        std::filesystem::path(path).parent_path().string());
+    set(opt.string_key, value, path + ": key '" + opt.string_key + "'", std::filesystem::path(path).parent_path().string());
   }
 }
 

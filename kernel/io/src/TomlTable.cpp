@@ -35,7 +35,7 @@ double TomlTable::number(const std::string& key) {
   const toml::node& n = node(key);
   const auto v = n.value<double>();
   if (!v || !(n.is_integer() || n.is_floating_point())) fail(key, "must be a number");
-  if (!std::isfinite(*v)) fail(key, "must be finite");
+  if (!std::isfinite(*v)) fail(key, "= " + show(*v) + " must be finite");
   return *v;
 }
 
@@ -53,6 +53,37 @@ double TomlTable::nonNegative(const std::string& key, double fallback) {
   const double v = number(key, fallback);
   if (!(v >= 0.0)) fail(key, "= " + show(v) + " must be >= 0");
   return v;
+}
+
+namespace {
+/// What is wrong with `si` (SI, from the value `shown` in the file's units) against spec's range.
+std::string complaint(double shown, double si, const ParamSpec& spec) {
+  if (!std::isfinite(shown)) return "must be finite";
+  if (!(si <= spec.max)) return "is too large";  // also a finite value that overflows in SI
+  if (spec.min > 0.0 && !(si > 0.0)) return "must be positive";
+  if (spec.min == 0.0) return "must be >= 0";
+  return "is too small";
+}
+}  // namespace
+
+void TomlTable::checkRange(const std::string& key, const std::string& what, double shown, double si,
+                           const ParamSpec& spec, const Units& u) const {
+  if (std::isfinite(si) && si >= spec.min && si <= spec.max) return;
+  const std::string why = complaint(shown, si, spec) + "; valid: " + validRange(spec, u);
+  fail(key, what.empty() ? "= " + show(shown) + " " + why : "gives " + what + " " + show(shown) + ", which " + why);
+}
+
+double TomlTable::real(const std::string& key, const ParamSpec& spec, const Units& u) {
+  const toml::node& n = node(key);
+  const auto v = n.value<double>();
+  if (!v || !(n.is_integer() || n.is_floating_point())) fail(key, "must be a number; valid: " + validRange(spec, u));
+  const double si = u.toSI(spec.quantity, *v);
+  checkRange(key, "", *v, si, spec, u);
+  return si;
+}
+
+double TomlTable::real(const std::string& key, const ParamSpec& spec, const Units& u, double fallback_si) {
+  return has(key) ? real(key, spec, u) : (read_.insert(key), fallback_si);
 }
 
 long TomlTable::integer(const std::string& key) {

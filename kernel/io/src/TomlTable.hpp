@@ -48,6 +48,16 @@ class TomlTable {
   double number(const std::string& key, double fallback);
   double positive(const std::string& key);
   double nonNegative(const std::string& key, double fallback);
+  /// A number in the file's units, returned in SI after checking it against the SI range
+  /// of `spec` (finite too): "file:line: key 'segment[1].length' = 1e+308 is too large;
+  /// valid: [3.937007874e-05, 39370.07874] in".
+  double real(const std::string& key, const ParamSpec& spec, const Units& u);
+  /// real(key, spec, u) or, if the key is absent, `fallback_si`.
+  double real(const std::string& key, const ParamSpec& spec, const Units& u, double fallback_si);
+  /// InputError at `key` unless `si` (the value `shown` in the file's units) is finite and in
+  /// spec's range; `what` names a derived quantity ("" for the key's own value).
+  void checkRange(const std::string& key, const std::string& what, double shown, double si, const ParamSpec& spec,
+                  const Units& u) const;
   long integer(const std::string& key);
   long integer(const std::string& key, long fallback);
   std::string text(const std::string& key);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 
 namespace whirl {
 
@@ -37,6 +38,31 @@ SegmentSection RotorModel::section(int k) const {
   out.mu = m.density * area(s.mass_outer_diameter, s.mass_inner_diameter);
   out.rhoI = m.density * Im;
   out.rhoJ = m.density * 2.0 * Im;
+  return out;
+}
+
+std::vector<int> RotorModel::pieceCounts(const ElementTransfer& element, double nu_max,
+                                         const std::string& system) const {
+  const std::string where = (source.empty() ? std::string("model") : source) + ": ";
+  const std::string window = " system for a window up to " + significant(nu_max / (2.0 * kPi), 6) + " Hz";
+  std::vector<int> out;
+  long total = 0;
+  for (int k = 0; k < int(segments.size()); ++k) {
+    const int n = element.pieces(section(k), nu_max);
+    if (n < 1) throw PluginError("element returned a piece count < 1");
+    if (n > kMaxPiecesPerSegment)
+      throw InputError(where + "segment " + std::to_string(k + 1) + " needs more than " +
+                       std::to_string(kMaxPiecesPerSegment) + " element pieces in the " + system + window +
+                       " (valid: 1.." + std::to_string(kMaxPiecesPerSegment) +
+                       " per segment): shorten the segment or lower the window's upper bound");
+    total += n;
+    if (total > kMaxPiecesTotal)
+      throw InputError(where + "segments 1.." + std::to_string(k + 1) + " need more than " +
+                       std::to_string(kMaxPiecesTotal) + " element pieces in the " + system + window +
+                       " (valid: up to " + std::to_string(kMaxPiecesTotal) +
+                       " in all): use fewer segments or lower the window's upper bound");
+    out.push_back(n);
+  }
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 #include "whirl/core/Units.hpp"
 
 namespace whirl {
@@ -39,12 +40,13 @@ struct AxisKeys {
   const char* unit;
   double to_si;
   Quantity quantity;
+  double limit;  ///< largest bound, in `unit`
 };
 
 AxisKeys keysOf(SweepAxis axis) {
   if (axis == SweepAxis::Speed)
-    return {"speed_groups_rpm", "rpm_min", "rpm_max", "rpm", rpmToRadPerSec(1.0), Quantity::Speed};
-  return {"frequency_groups_hz", "f_min_hz", "f_max_hz", "Hz", hzToRadPerSec(1.0), Quantity::Frequency};
+    return {"speed_groups_rpm", "rpm_min", "rpm_max", "rpm", rpmToRadPerSec(1.0), Quantity::Speed, kMaxWindowRpm};
+  return {"frequency_groups_hz", "f_min_hz", "f_max_hz", "Hz", hzToRadPerSec(1.0), Quantity::Frequency, kMaxWindowHz};
 }
 
 bool parseNumber(const std::string& text, double& v) {
@@ -66,6 +68,10 @@ SweepGroup parseGroup(const std::string& entry, const std::string& key, const Ax
                      k.unit + ")");
   if (n != std::floor(n) || n < 2 || n > 100000)
     throw InputError("study: " + key + " entry '" + entry + "': points must be a whole number 2..100000");
+  for (double bound : {lo, hi})
+    if (bound < 0.0 || bound > k.limit)
+      throw InputError("study: " + key + " entry '" + entry + "': bound " + significant(bound, 10) +
+                       " is out of range; valid: [0, " + significant(k.limit, 10) + "] " + k.unit);
   return SweepGroup{lo * k.to_si, hi * k.to_si, int(n)};
 }
 
@@ -79,8 +85,9 @@ void declareSweep(ParamSchema& s, SweepAxis axis, const SweepDefaults& d) {
           std::string("groups of the ") + what + " window, lower:upper:points in " + k.unit +
               " (each a grid of its own; instead of " + k.min + ", " + k.max + ", " + d.count_key + ")");
   s.real(k.min, d.min >= 0.0 ? std::optional<double>(d.min) : std::nullopt, k.quantity,
-         std::string("lower bound of the ") + what + " window" + (d.min >= 0.0 ? "" : " (required)"));
-  s.real(k.max, std::nullopt, k.quantity, std::string("upper bound of the ") + what + " window (required)");
+         std::string("lower bound of the ") + what + " window" + (d.min >= 0.0 ? "" : " (required)"), 0.0, k.limit);
+  s.real(k.max, std::nullopt, k.quantity, std::string("upper bound of the ") + what + " window (required)", 0.0,
+         k.limit);
   if (!s.find(d.count_key)) s.integer(d.count_key, d.points, "grid points of the window", 2, 100000);
   if (!s.find(d.spacing_key)) s.text(d.spacing_key, d.spacing, {"geometric", "linear"}, "grid spacing");
 }

@@ -29,12 +29,12 @@ void TorsionalSystem::splitSegments(double nu_max) {
   const auto z = model_.stationPositions();
   const int stations = model_.stationCount();
   station_point_.resize(std::size_t(stations));
+  const std::vector<int> counts = model_.pieceCounts(element_, nu_max, "torsional");
   point_z_.push_back(z[0]);
   station_point_[0] = 0;
   for (int k = 0; k < int(model_.segments.size()); ++k) {
     const SegmentSection s = model_.section(k);
-    const int n = element_.pieces(s, nu_max);
-    if (n < 1) throw PluginError("element returned a piece count < 1");
+    const int n = counts[std::size_t(k)];
     const double len = s.length / n;
     int type = -1;  // share the piece type with the previous segment if identical
     if (!type_section_.empty()) {

@@ -98,8 +98,9 @@ AnalysisInfo campbellInfo() {
   a.description = "Campbell diagram: whirl frequencies versus speed, modes tracked by shape, exact order-line crossings";
   a.system = "rotor";
   declareSweep(a.schema, SweepAxis::Speed, kSpeeds);
-  a.schema.real("f_min_hz", 1.0, Quantity::Frequency, "lower bound of the frequency window", 0.0);
-  a.schema.real("f_max_hz", std::nullopt, Quantity::Frequency, "upper bound of the frequency window (required)", 0.0);
+  a.schema.real("f_min_hz", 1.0, Quantity::Frequency, "lower bound of the frequency window", 0.0, kMaxWindowHz);
+  a.schema.real("f_max_hz", std::nullopt, Quantity::Frequency, "upper bound of the frequency window (required)", 0.0,
+                  kMaxWindowHz);
   a.schema.integer("points", 40, "frequency grid points per speed", 2, 100000);
   a.schema.text("spacing", "geometric", {"geometric", "linear"}, "frequency grid spacing");
   a.schema.integer("modes", 6, "curves per whirl sense", 1, 1000);

@@ -432,7 +432,8 @@ AnalysisInfo dampedInfo(bool synchronous) {
   if (synchronous) {
     a.key = "damped_critical_speeds";
     a.description = "damped critical speeds on the synchronous line (Level II, damped bearings)";
-    s.reals("windows_rpm", std::nullopt, Quantity::Speed, "speed windows: lo, hi, lo, hi, ... (or speed_groups_rpm)");
+    s.reals("windows_rpm", std::nullopt, Quantity::Speed, "speed windows: lo, hi, lo, hi, ... (or speed_groups_rpm)", 0.0,
+            kMaxWindowRpm);
     declareSweep(s, SweepAxis::Speed, {9, "geometric", -1.0, "points", "spacing"});
     s.real("order", 1.0, Quantity::Dimensionless, "order line: frequency = order x speed; > 0", 0.0);
     declareWhirl(s, "forward", "whirl senses searched when the bearings are isotropic");
@@ -442,8 +443,9 @@ AnalysisInfo dampedInfo(bool synchronous) {
   } else {
     a.key = "damped_modes";
     a.description = "damped natural modes and stability in frequency windows at fixed speeds (Level II, damped bearings)";
-    s.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds", 0.0);
-    s.reals("windows_hz", std::nullopt, Quantity::Frequency, "frequency windows: lo, hi, lo, hi, ... (or frequency_groups_hz)");
+    s.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds", 0.0, kMaxWindowRpm);
+    s.reals("windows_hz", std::nullopt, Quantity::Frequency, "frequency windows: lo, hi, lo, hi, ... (or frequency_groups_hz)",
+            0.0, kMaxWindowHz);
     declareSweep(s, SweepAxis::Frequency, {9, "geometric", -1.0, "points", "spacing"});
     declareWhirl(s, "both", "whirl senses searched when the bearings are isotropic");
     a.tables = {tables::damped_modes::spec(), tables::damped_shapes::spec(), tables::damped_iterations::spec(),

@@ -210,7 +210,7 @@ AnalysisInfo resonancesInfo() {
   a.key = "resonances";
   a.description = "asynchronous undamped resonances of the Level-II rotor on its actual bearings (IRUN 3), with orbits";
   a.system = "rotor";
-  a.schema.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds", 0.0);
+  a.schema.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds", 0.0, kMaxWindowRpm);
   declareSweep(a.schema, SweepAxis::Frequency, kResonanceWindow);
   declareWhirl(a.schema, "both", "whirl senses searched when the bearings are isotropic");
   declareRevisions(a.schema);
@@ -225,7 +225,8 @@ AnalysisInfo levelOneListingInfo() {
   a.description = "the Level-I end determinants of the rotor on its nominal springs, with their sign changes";
   a.system = "rotor";
   a.schema.boolean("synchronous", false, "on the synchronous line (speed groups) instead of at fixed speeds");
-  a.schema.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds of the asynchronous listing", 0.0);
+  a.schema.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds of the asynchronous listing", 0.0,
+                 kMaxWindowRpm);
   declareSweep(a.schema, SweepAxis::Speed, kListingSpeeds);
   declareSweep(a.schema, SweepAxis::Frequency, kListingFrequencies);
   a.tables = {tables::level1_listing::spec()};

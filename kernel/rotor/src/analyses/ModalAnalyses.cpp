@@ -188,7 +188,7 @@ AnalysisInfo naturalFrequenciesInfo() {
   a.key = "natural_frequencies";
   a.description = "undamped lateral natural frequencies and mode shapes at fixed speeds (forward and backward whirl)";
   a.system = "rotor";
-  a.schema.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds of the searches", 0.0);
+  a.schema.reals("speeds_rpm", std::vector<double>{0.0}, Quantity::Speed, "spin speeds of the searches", 0.0, kMaxWindowRpm);
   declareSweep(a.schema, SweepAxis::Frequency, kFrequencyWindow);
   declareWhirl(a.schema, "both");
   a.schema.boolean("mode_shapes", true, "write the mode shapes at the stations (mode_shapes.csv)");

@@ -311,7 +311,7 @@ AnalysisInfo asynchronousResponseInfo() {
   a.key = "asynchronous_response";
   a.description = "asynchronous forced response at a fixed speed to rotating or space-fixed loads: orbits, peaks, damped modes";
   a.system = "rotor";
-  a.schema.real("speed_rpm", std::nullopt, Quantity::Speed, "spin speed (required)");
+  a.schema.real("speed_rpm", std::nullopt, Quantity::Speed, "spin speed (required)", 0.0, kMaxWindowRpm);
   declareSweep(a.schema, SweepAxis::Frequency, AsynchronousResponse::kSweep);
   a.schema.text("excitation", "space_fixed", {"space_fixed", "rotating"}, "load frame");
   a.schema.reals("force_stations", std::vector<double>{}, Quantity::Dimensionless, "stations of the forces");

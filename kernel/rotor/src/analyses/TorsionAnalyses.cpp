@@ -7,6 +7,7 @@
 #include "../figures/Figures.hpp"
 #include "Analyses.hpp"
 #include "Support.hpp"
+#include "whirl/rotor/Sweep.hpp"
 #include "whirl/rotor/TorsionalModes.hpp"
 #include "whirl/rotor/analyses/TorsionTables.hpp"
 
@@ -71,8 +72,8 @@ namespace {
 
 /// The frequency grid keys of a torsional section: f_min_hz, f_max_hz, points, spacing.
 void declareGrid(ParamSchema& s) {
-  s.real("f_min_hz", 1.0, Quantity::Frequency, "lower bound of the frequency grid");
-  s.real("f_max_hz", std::nullopt, Quantity::Frequency, "upper bound of the frequency grid (required)");
+  s.real("f_min_hz", 1.0, Quantity::Frequency, "lower bound of the frequency grid", 0.0, kMaxWindowHz);
+  s.real("f_max_hz", std::nullopt, Quantity::Frequency, "upper bound of the frequency grid (required)", 0.0, kMaxWindowHz);
   s.integer("points", 40, "grid points", 2, 1000000);
   s.text("spacing", "geometric", {"geometric", "linear"}, "grid spacing");
 }

@@ -207,6 +207,11 @@ const ParamSpec* ParamSchema::find(const std::string& name) const {
   return nullptr;
 }
 
+std::string validRange(const ParamSpec& spec, const Units& units) {
+  return "[" + fmt(units.fromSI(spec.quantity, spec.min)) + ", " + fmt(units.fromSI(spec.quantity, spec.max)) + "] " +
+         units.label(spec.quantity);
+}
+
 namespace {
 
 std::string validNames(const std::vector<ParamSpec>& specs) {
@@ -222,10 +227,9 @@ double parseReal(const ParamSpec& spec, const std::string& text, const Units& un
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) throw InputError(bad + "is not a finite real number");
   const double si = convert ? units.toSI(spec.quantity, v) : v;
-  if (si < spec.min || si > spec.max) {
-    throw InputError(bad + "is out of range; valid: [" + fmt(units.fromSI(spec.quantity, spec.min)) + ", " +
-                     fmt(units.fromSI(spec.quantity, spec.max)) + "] " + units.label(spec.quantity));
-  }
+  // a finite value can still overflow in the conversion to SI
+  if (!std::isfinite(si) || si < spec.min || si > spec.max)
+    throw InputError(bad + "is out of range; valid: " + validRange(spec, units));
   return si;
 }
 

@@ -116,6 +116,10 @@ class WHIRL_API RotorModel {
   const Material& materialOf(int segment) const;
   /// Section properties of segment k.
   SegmentSection section(int segment) const;
+  /// The element's piece count of every segment up to nu_max [rad/s], checked before anything
+  /// is allocated: InputError naming the segment, the system ("lateral", "torsional") and the
+  /// window above kMaxPiecesPerSegment pieces in a segment or kMaxPiecesTotal in all.
+  std::vector<int> pieceCounts(const ElementTransfer& element, double nu_max, const std::string& system) const;
   /// The rotor as assembled for the analyses: every segment's section, the rigid bodies, the
   /// lateral constraints (what the damped strategies may discretise themselves).
   AssembledRotor assembled() const;

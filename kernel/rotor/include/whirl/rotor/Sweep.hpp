@@ -18,6 +18,12 @@
 
 namespace whirl {
 
+/// Upper limits of every speed and frequency window (and of a spin speed): physically
+/// generous, far below where 2*pi*f or a grid of the window overflows
+/// (docs/user-guide.md, "Limits and input errors").
+inline constexpr double kMaxWindowHz = 1e7;
+inline constexpr double kMaxWindowRpm = 1e7;
+
 struct SweepGroup {
   double lo = 0.0, hi = 0.0;  ///< SI (rad/s)
   int points = 0;

@@ -42,6 +42,10 @@ struct WHIRL_API ParamSpec {
   bool matches(const std::string& key) const;
 };
 
+/// The valid range of a Real or RealList spec in the units of `units`, as every range error
+/// writes it: "[1e-06, 1000] m" (min and max converted from SI, 10 significant digits).
+WHIRL_API std::string validRange(const ParamSpec& spec, const Units& units);
+
 /// One raw value as read from a file or the command line.
 struct RawParam {
   std::string text;    ///< value as text ("1.5e6", "true", "spline")

@@ -18,6 +18,9 @@
 ///   terms. Torsion does not use it: the shaft's torsional inertia belongs in
 ///   `torsionalTransfer` (spec Sec. 5.3).
 /// - All quantities SI; implementations are stateless after construction and thread-safe.
+#include <algorithm>
+#include <cmath>
+
 #include "whirl/core/Export.hpp"
 #include "whirl/core/Types.hpp"
 #include "whirl/plugin/PluginInfo.hpp"
@@ -41,11 +44,25 @@ struct EndInertia {
   double polar = 0.0;       ///< polar moment of inertia I_p [kg*m^2]
 };
 
+/// Most pieces the kernel cuts one segment into; `pieces()` returns at most
+/// kMaxPiecesPerSegment + 1, which means "more than the limit" (the kernel refuses the
+/// window with a message naming the segment). docs/user-guide.md, "Limits and input errors".
+inline constexpr int kMaxPiecesPerSegment = 10000;
+/// Most pieces of all segments of one lateral or torsional system together.
+inline constexpr long kMaxPiecesTotal = 1000000;
+
+/// ceil(x) as a piece count >= 1, kMaxPiecesPerSegment + 1 for larger or non-finite x
+/// (never int(ceil(inf)), which is undefined).
+inline int boundedPieces(double x) {
+  if (!(x <= double(kMaxPiecesPerSegment))) return kMaxPiecesPerSegment + 1;
+  return std::max(1, int(std::ceil(x)));
+}
+
 class WHIRL_API ElementTransfer {
  public:
   virtual ~ElementTransfer();
 
-  /// Number of equal pieces (>= 1) used for frequencies up to nu_max [rad/s].
+  /// Number of equal pieces (1..kMaxPiecesPerSegment + 1) used for frequencies up to nu_max [rad/s].
   virtual int pieces(const SegmentSection& s, double nu_max) const = 0;
 
   /// Lateral transfer matrix of one piece of length `piece_length` at `at`.
