@@ -3,6 +3,7 @@
 // never NaN, a hang, an exhausted memory or a silently wrong number. Valid edge values pass.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -76,6 +77,13 @@ std::string readError(const std::string& text) {
   return "(no error)";
 }
 
+/// A case name as a test name: letters, digits and '_' only.
+std::string testName(std::string name) {
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return name;
+}
+
 struct ModelCase {
   const char* name;
   std::string text;
@@ -134,7 +142,7 @@ TEST_P(HostileModel, OneInputErrorWithItsPlace) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue17, HostileModel, ::testing::ValuesIn(modelCases()),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& p) { return testName(p.param.name); });
 
 // Valid edge values still read, with the same numbers as before.
 TEST(HostileModelEdges, ValidEdgeValuesPass) {
@@ -144,7 +152,9 @@ TEST(HostileModelEdges, ValidEdgeValuesPass) {
   EXPECT_EQ(jeffcott.section(0).mu, 0.0);
   EXPECT_NO_THROW(readModelText(variant("cg_offset = 0.0", "cg_offset = -3.5"), "hostile.toml"));
   EXPECT_NO_THROW(readModelText(variant("weight = 50.0", "weight = 0"), "hostile.toml"));
-  EXPECT_NO_THROW(readModelText(variant("count = 2", "count = 100000"), "hostile.toml"));
+  std::string many = variant("count = 2", "count = 100000");  // the most segments, 10000 in long
+  many.replace(many.find("length = 10.0"), 13, "length = 0.1");
+  EXPECT_NO_THROW(readModelText(many, "hostile.toml"));
   const RotorModel m = readModelText(kBase, "hostile.toml");
   EXPECT_DOUBLE_EQ(m.segments[0].length, 10.0 * 0.0254);
   EXPECT_DOUBLE_EQ(m.segments[0].mass_inner_diameter, 0.5 * 0.0254);
@@ -248,12 +258,8 @@ TEST_P(HostileStudy, OneInputErrorWithItsPlace) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue17, HostileStudy, ::testing::ValuesIn(studyCases()), [](const auto& info) {
-  std::string n = info.param.name;
-  for (char& ch : n)
-    if (ch == '.') ch = '_';
-  return n;
-});
+INSTANTIATE_TEST_SUITE_P(Issue17, HostileStudy, ::testing::ValuesIn(studyCases()),
+                         [](const auto& p) { return testName(p.param.name); });
 
 // A --set overriding a key of the study file is documented behaviour, not a duplicate.
 TEST(HostileStudyEdges, SetOverridesAFileKey) {

@@ -41,10 +41,10 @@ class FirstSeen {
  public:
   explicit FirstSeen(std::string what) : what_(std::move(what)) {}
   /// InputError at `key` of `r` if `value` was given before ("= 'left' is already the name of
-  /// bearing[1] (m.toml:30)"), else remembers it.
+  /// bearing[1].name at m.toml:30"), else remembers it.
   void check(const TomlTable& r, const std::string& key, const std::string& value, const std::string& shown,
              const std::string& advice) {
-    const auto [it, fresh] = seen_.emplace(value, r.keyName(key) + " at " + r.where());
+    const auto [it, fresh] = seen_.emplace(value, r.keyName(key) + " at " + r.keyWhere(key));
     if (!fresh) r.fail(key, "= " + shown + " is already " + what_ + " of " + it->second + "; " + advice);
   }
 

@@ -36,6 +36,8 @@ class TomlTable {
 
   /// "file:line" of a node of the table, or of the table itself.
   std::string where(const toml::node* n = nullptr) const;
+  /// "file:line" of a key (of the table if the key is absent).
+  std::string keyWhere(const std::string& key) const { return where(table_.get(key)); }
   /// "path.key".
   std::string keyName(const std::string& key) const;
   /// InputError "file:line: key 'path.key' <msg>" at the key's line (the table's if absent).
