@@ -59,7 +59,7 @@ void register_into(Registry& registry) {
                  "equal pieces per segment, each a massless beam (torsion: spring) with half of "
                  "its mass (polar inertia) lumped at either end; a sub-length of the order of the "
                  "diameter is the classical advice",
-                 1, kMaxPiecesPerSegment);
+                 1, 1000000);
   schema.boolean("rotary_correction", true,
                  "lump half of each segment's rotary (transverse) and gyroscopic (polar) "
                  "inertia at both of its ends, as the seed does (spec Sec. 5.3)");
