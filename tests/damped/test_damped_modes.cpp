@@ -335,10 +335,10 @@ TEST(DampedSeed, WindowWithoutRootAndNonConvergingStartAreReported) {
   EXPECT_TRUE(none.modes.empty());
   const std::string w = joined(none.warnings);
   EXPECT_NE(w.find("found 0 of the 1 modes sought"), std::string::npos) << w;
-  EXPECT_NE(w.find("leaves the window"), std::string::npos) << w;
-  // the bounce mode lies below this window: the steps point there, and the message says only
-  // that (the direction is not a verified root: issue 16)
-  EXPECT_NE(w.find("its steps point below the window (where a root may lie: not verified"), std::string::npos) << w;
+  // the bounce mode lies below this window, the disk-tilting mode above: the one warning names
+  // where an eigenvalue branch extrapolates to a root (an estimate, not a verified root: issue 16)
+  EXPECT_EQ(none.warnings.size(), 1u) << w;
+  EXPECT_NE(w.find("extrapolates to a root"), std::string::npos) << w;
   const auto ssnone = modes(l2, *el, *test::damped("state_space"), 0.0, {{1.3 * f0, 1.45 * f0}});
   EXPECT_TRUE(ssnone.modes.empty());
   EXPECT_NE(joined(ssnone.warnings).find("found 0 of the 1 modes sought"), std::string::npos);
@@ -350,7 +350,7 @@ TEST(DampedSeed, WindowWithoutRootAndNonConvergingStartAreReported) {
   rq.starts = {{2 * kPi * 1.2 * f0, -5e4}};
   const auto st = test::damped("seed_newton", test::params({{"max_iterations", "2"}}));
   const auto bad = dampedModes(l2, *el, *st, rq);
-  EXPECT_TRUE(bad.modes.empty());
+  EXPECT_EQ(bad.modes.size(), 1u);  // the completeness scan finds the bounce mode all the same (issue 16)
   const std::string wb = joined(bad.warnings);
   EXPECT_NE(wb.find("user start 1"), std::string::npos) << wb;
   EXPECT_NE(wb.find("no convergence in 2 iterations"), std::string::npos) << wb;
@@ -430,10 +430,12 @@ TEST(DampedScreen, RoundOffDampingIsNeutralInTheTable) {
   fs::remove_all(dir);
 }
 
-// issue 16 item 2 (last part): the seed's spurious root in a wide window (jeffcott_damped, 5-400
-// Hz, modes = 2: 44.72 Hz, zeta -0.287 "UNSTABLE"; true modes 28.83 and ~231 Hz) is paired with
-// the state-space mode 28.83 Hz 36 % away: a warning, not a silent table row. The bundled study
-// (narrow windows) agrees within 1e-4 + 3 zeta^2 and warns nothing of the kind.
+// issue 16 item 2 (last part): a seed mode beyond the definitions' agreement is a warning, not a
+// silent table row: jeffcott_damped, 5-400 Hz, modes = 2, the disk-tilting mode (seed 230.36 Hz,
+// zeta 0.089; state space 241.33 Hz, zeta 0.047; the damping is far from uniform at the three
+// retained DOFs). Before issue 16 the seed reported a spurious 44.72 Hz, zeta -0.287 "UNSTABLE"
+// root here (paired with 28.83 Hz, 36 % away); now it is verified away (test_seed_verified.cpp).
+// The bundled study (narrow windows) agrees within 1e-4 + 3 zeta^2 and warns nothing of the kind.
 TEST(DampedCrossCheck, DisagreementBeyondTheDefinitionsIsAWarning) {
   const fs::path dir = fs::temp_directory_path() / ("whirl_damped_cross_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -448,8 +450,9 @@ TEST(DampedCrossCheck, DisagreementBeyondTheDefinitionsIsAWarning) {
     return ss.str();
   };
   const std::string wide = run("--set analysis.run=damped_modes --set damped_modes.windows_hz=5,400 --set damped_modes.modes=2");
-  EXPECT_NE(wide.find("warning: cross-check: 0 rpm, window 1, forward: seed_newton's mode at 44.72"), std::string::npos)
+  EXPECT_NE(wide.find("warning: cross-check: 0 rpm, window 1, forward: seed_newton's mode at 230.36"), std::string::npos)
       << wide;
+  EXPECT_EQ(wide.find("UNSTABLE"), std::string::npos) << wide;
   EXPECT_NE(wide.find("more than the 1e-4 + 3 zeta^2 their definitions allow"), std::string::npos) << wide;
   const std::string bundled = run("-c " + model + "study.ini");
   EXPECT_NE(bundled.find("Cross-check: seed_newton against state_space"), std::string::npos) << bundled;

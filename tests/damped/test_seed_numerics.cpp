@@ -89,7 +89,8 @@ TEST(SeedDeterminant, NearAndExactlySingular) {
 // polishing must still reach: no warning, and the root agrees with the state-space mode at
 // 96.45 Hz to second order in the damping (zeta = 0.029, zeta^2 = 8.5e-4: stated 1e-3 in
 // frequency, 1e-2 relative in zeta). Before the damped polishing this root was reported
-// unpolished at 100.46 Hz with a warning (polishing moved more than 5 % of the window).
+// unpolished at 100.46 Hz with a warning (polishing moved more than 5 % of the window). The
+// window also holds a lower mode, which the completeness scan finds (issue 16).
 TEST(SeedPolish, ReachesTheRootFromAFarSplineRootOnAWideWindow) {
   const RotorModel model = readModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/tonnesen_lund/model.toml");
   const auto el = test::element("euler_distributed");
@@ -103,12 +104,12 @@ TEST(SeedPolish, ReachesTheRootFromAFarSplineRootOnAWideWindow) {
   rq.speeds = {0.0};
   rq.windows = {{2 * kPi * 60, 2 * kPi * 130}};
   rq.points = 7;
+  rq.cap_modes = false;  // every mode of the window (issue 16: the seed's scan finds a second, lower one)
   const auto seed = dampedModes(l2, *el, *test::damped("seed_newton"), rq);
-  ASSERT_EQ(seed.modes.size(), 1u);
+  ASSERT_EQ(seed.modes.size(), 2u);
   EXPECT_TRUE(seed.warnings.empty()) << seed.warnings.front();
-  rq.cap_modes = false;  // the reference: every mode of the window
   const auto ss = dampedModes(l2, *el, *test::damped("state_space"), rq);
-  const DampedMode& a = seed.modes[0].mode;
+  const DampedMode& a = seed.modes[1].mode;  // the seed iteration's root, polished from 100.46 Hz
   const DampedMode* ref = nullptr;
   for (const auto& m : ss.modes)
     if (!ref || std::fabs(m.mode.nu - a.nu) < std::fabs(ref->nu - a.nu)) ref = &m.mode;
