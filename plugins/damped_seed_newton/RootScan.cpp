@@ -1,6 +1,8 @@
 // The completeness scan of a seed window (RootScan.hpp).
 #include "RootScan.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 
 namespace whirl::plugins::seed_newton {
@@ -29,7 +31,8 @@ class Scanner {
   }
 
   /// Pairs each eigenvalue of a with the nearest unused one of b (greedy, closest pairs first);
-  /// `ambiguous` when a pair's distance exceeds half the distance to the next candidate.
+  /// `ambiguous` when a pair's distance exceeds half the distance to another candidate on the
+  /// other side of the imaginary axis (a swap there would change which branch crosses).
   std::vector<int> match(const Point& a, const Point& b, bool& ambiguous) const {
     const Eigen::Index n = a.lambda.size();
     std::vector<int> to(std::size_t(n), -1);
@@ -50,47 +53,62 @@ class Scanner {
       to[std::size_t(bi)] = int(bj);
       used[std::size_t(bj)] = true;
       for (Eigen::Index j = 0; j < n; ++j)
-        if (j != bj && !used[std::size_t(j)] && 2.0 * best > std::abs(a.lambda(bi) - b.lambda(j))) ambiguous = true;
+        if (j != bj && !used[std::size_t(j)] && 2.0 * best > std::abs(a.lambda(bi) - b.lambda(j)) &&
+            (b.lambda(j).real() < 0.0) != (b.lambda(bj).real() < 0.0))
+          ambiguous = true;
     }
     return to;
   }
 
-  /// Scans the step [a, b]: sign changes of Re lambda_j solved, or the step bisected.
+  /// Number of eigenvalues with Re lambda < 0.
+  static int negatives(const Point& p) { return int((p.lambda.real().array() < 0.0).count()); }
+
+  /// The k-th smallest Re lambda (0-based) and its eigenvalue: a continuous function of nu even
+  /// where branches swap, so two close roots in one step are two order statistics crossing zero.
+  static Complex ordered(const Point& p, int k) {
+    std::vector<Eigen::Index> idx(std::size_t(p.lambda.size()));
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = Eigen::Index(i);
+    std::nth_element(idx.begin(), idx.begin() + k, idx.end(),
+                     [&](Eigen::Index x, Eigen::Index y) { return p.lambda(x).real() < p.lambda(y).real(); });
+    return p.lambda(idx[std::size_t(k)]);
+  }
+
+  /// Scans the step [a, b]: bisected where a crossing could hide or be paired wrongly, else each
+  /// order statistic of Re lambda that changes sign is solved.
   void step(const Point& a, const Point& b, int depth) {
     bool ambiguous = false;
     const std::vector<int> to = match(a, b, ambiguous);
+    int crossings = 0;
     bool refine = ambiguous;
-    for (std::size_t i = 0; i < to.size() && !refine; ++i) {
+    for (std::size_t i = 0; i < to.size(); ++i) {
       const Complex la = a.lambda(Eigen::Index(i)), lb = b.lambda(to[i]);
       const bool cross = (la.real() < 0.0) != (lb.real() < 0.0);
-      refine = !cross && std::min(std::fabs(la.real()), std::fabs(lb.real())) < std::abs(lb - la);
+      crossings += cross;
+      refine = refine || (!cross && std::min(std::fabs(la.real()), std::fabs(lb.real())) < std::abs(lb - la));
     }
+    const int na = negatives(a), nb = negatives(b);
+    refine = refine || crossings > std::abs(nb - na);  // crossings in both directions in one step
     if (refine && depth < kMaxDepth) {
       const Point m = at(std::sqrt(a.nu * b.nu));
       step(a, m, depth + 1);
       step(m, b, depth + 1);
       return;
     }
-    for (std::size_t i = 0; i < to.size(); ++i) {
-      const Complex la = a.lambda(Eigen::Index(i)), lb = b.lambda(to[i]);
-      if ((la.real() < 0.0) != (lb.real() < 0.0)) solve(a.nu, la, b.nu, lb);
-    }
+    for (int k = std::min(na, nb); k < std::max(na, nb); ++k) solve(a, b, k);
   }
 
-  /// Regula falsi (Illinois) on Re lambda(nu) of the branch through la at x0 and lb at x1.
-  void solve(double x0, Complex l0, double x1, Complex l1) {
+  /// Regula falsi (Illinois) on the k-th smallest Re lambda(nu) over [a, b].
+  void solve(const Point& a, const Point& b, int k) {
+    double x0 = a.nu, x1 = b.nu;
+    Complex l0 = ordered(a, k), l1 = ordered(b, k);
     double f0 = l0.real(), f1 = l1.real();
     const double start = std::min(std::fabs(f0), std::fabs(f1));
     Complex lx = std::fabs(f0) < std::fabs(f1) ? l0 : l1;
     double x = std::fabs(f0) < std::fabs(f1) ? x0 : x1;
-    for (int it = 0; it < 60 && std::fabs(x1 - x0) > 1e-13 * x1; ++it) {
+    for (int it = 0; it < 40 && std::fabs(x1 - x0) > 1e-10 * x1; ++it) {
       x = x1 - f1 * (x1 - x0) / (f1 - f0);
       if (!(x > std::min(x0, x1) && x < std::max(x0, x1))) x = 0.5 * (x0 + x1);
-      const Complex guess = l0 + (x - x0) / (x1 - x0) * (l1 - l0);
-      const Point p = at(x);
-      Eigen::Index k = 0;
-      (p.lambda.array() - guess).abs().minCoeff(&k);
-      lx = p.lambda(k);
+      lx = ordered(at(x), k);
       const double fx = lx.real();
       if (fx == 0.0) break;
       if ((fx < 0.0) == (f1 < 0.0)) {

@@ -6,7 +6,9 @@
 /// eigenvalues of Zhat over the window (the grid, filled to steps of at most 5 %), follows each
 /// branch from point to point (nearest eigenvalue), bisects a step where a branch moved more than
 /// its distance from the imaginary axis (two crossings could hide there) or the pairing is
-/// ambiguous, and solves every sign change of Re lambda_j by regula falsi (Illinois) on the branch.
+/// ambiguous across the axis or branches cross in both directions, and solves each order
+/// statistic of Re lambda (k-th smallest, continuous where branches swap) that changes sign by
+/// regula falsi (Illinois) to 1e-10 relative (the polish on the exact W finishes it).
 /// A sign change through a pole of Z (|Re lambda| grows while the bracket shrinks) is no root.
 #include <string>
 #include <vector>

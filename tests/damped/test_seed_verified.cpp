@@ -31,13 +31,13 @@ struct Rig {
   std::vector<std::unique_ptr<BearingImpedance>> b;
   std::unique_ptr<LevelOne> l1;
   std::unique_ptr<LevelTwo> l2;
-  Rig(const std::string& file, std::vector<RawParams> bearings, double rpm) {
+  Rig(const std::string& file, std::vector<RawParams> bearings, double rpm, bool si = false) {
     model = readModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/" + file);
     std::vector<BearingPlacement> placed;
     for (std::size_t i = 0; i < model.bearings.size(); ++i) {
       const auto& spec = model.bearings[i];
       b.push_back(test::registry().make<BearingImpedance>("linear", bearings.empty() ? spec.params : bearings[i],
-                                                          model.units, spec.name));
+                                                          si ? Units() : model.units, spec.name));
       placed.push_back({spec.name, spec.station, b.back().get()});
     }
     l1 = std::make_unique<LevelOne>(model, *el, 2 * kPi * rpm / 60);
@@ -76,33 +76,61 @@ bool sameMode(const DampedMode& a, const DampedMode& b, double k) {
   return std::fabs(a.nu / b.nu - 1.0) <= 1e-4 + k * z * z && std::fabs(a.zeta - b.zeta) <= 0.02 + 1.5 * z * z + 0.5 * z;
 }
 
-/// The same mode set: every mode of either strategy with |zeta| <= zmax has a partner of the
-/// other (any zeta: a mode near the limit may lie on the other side of it), pairs within
-/// sameMode, each mode used once. Heavily damped modes are left out: nu_a and |s| no longer
-/// agree to second order there (a seed root with zeta 0.52 can be an overdamped eigenvalue).
+/// MAC of two modes' shapes (forward and backward whirl components at the action DOFs), as the
+/// cross-check pairs them (docs/damped.md).
+double macOf(const DampedModeResult& a, const DampedModeResult& b) {
+  Complex uv = 0.0;
+  double uu = 0.0, vv = 0.0;
+  for (std::size_t i = 0; i < a.forward.size() && i < b.forward.size(); ++i) {
+    uv += std::conj(a.forward[i]) * b.forward[i] + std::conj(a.backward[i]) * b.backward[i];
+    uu += std::norm(a.forward[i]) + std::norm(a.backward[i]);
+    vv += std::norm(b.forward[i]) + std::norm(b.backward[i]);
+  }
+  return uu > 0.0 && vv > 0.0 ? std::norm(uv) / (uu * vv) : 0.0;
+}
+
+/// The relative tolerance of nu_a against |s|: 1e-4 + k zeta^2 (docs/damped.md).
+double tolerance(double zeta, double k) { return 1e-4 + k * zeta * zeta; }
+
+/// The same mode set: the modes of both strategies are paired globally (the best pair first by
+/// the cross-check's score, (1 - MAC) / 0.1 plus the frequency difference over its tolerance, each mode once, only pairs within sameMode); every
+/// mode of either with |zeta| <= zmax must be in a pair, unless it lies within its tolerance of a
+/// window edge (its partner may lie just outside: nu_a and |s| differ by definition). Heavily
+/// damped modes are left out: a seed root with zeta 0.52 can be an overdamped eigenvalue.
 void expectSameModeSet(const DampedModeRun& seed, const DampedModeRun& ss, double k, const std::string& what,
-                       double zmax = 0.3) {
+                       double lo_hz, double hi_hz, double zmax = 0.3) {
   std::string listing = what + "\nseed:";
   for (const auto& m : seed.modes) listing += " " + std::to_string(m.mode.nu / (2 * kPi)) + " Hz/" + std::to_string(m.mode.zeta);
   listing += "\nstate space:";
   for (const auto& m : ss.modes) listing += " " + std::to_string(m.mode.nu / (2 * kPi)) + " Hz/" + std::to_string(m.mode.zeta);
   listing += "\nseed warnings:\n" + joined(seed.warnings);
-  const auto pairUp = [&](const DampedModeRun& a, const DampedModeRun& b, const char* side) {
-    std::vector<bool> used(b.modes.size(), false);
-    for (const auto& m : a.modes) {
-      if (std::fabs(m.mode.zeta) > zmax) continue;
-      int best = -1;
-      for (std::size_t j = 0; j < b.modes.size(); ++j)
-        if (!used[j] && sameMode(m.mode, b.modes[j].mode, k) &&
-            (best < 0 || std::fabs(b.modes[j].mode.nu - m.mode.nu) < std::fabs(b.modes[std::size_t(best)].mode.nu - m.mode.nu)))
-          best = int(j);
-      EXPECT_GE(best, 0) << "no partner for the " << side << " mode " << m.mode.nu / (2 * kPi) << " Hz, zeta "
-                         << m.mode.zeta << "\n" << listing;
-      if (best >= 0) used[std::size_t(best)] = true;
-    }
+  struct Pair {
+    double score;
+    std::size_t i, j;
   };
-  pairUp(seed, ss, "seed's");
-  pairUp(ss, seed, "state space's");
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < seed.modes.size(); ++i)
+    for (std::size_t j = 0; j < ss.modes.size(); ++j) {
+      const DampedMode &a = seed.modes[i].mode, &b = ss.modes[j].mode;
+      if (!sameMode(a, b, k)) continue;
+      const double mac = macOf(seed.modes[i], ss.modes[j]);
+      const double z = std::max(std::fabs(a.zeta), std::fabs(b.zeta));
+      pairs.push_back({(1.0 - mac) / 0.1 + std::fabs(a.nu / b.nu - 1.0) / tolerance(z, k), i, j});
+    }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.score < y.score; });
+  std::vector<bool> in_a(seed.modes.size(), false), in_b(ss.modes.size(), false);
+  for (const Pair& p : pairs)
+    if (!in_a[p.i] && !in_b[p.j]) in_a[p.i] = in_b[p.j] = true;
+  const auto mustPair = [&](const DampedMode& m) {
+    const double f = m.nu / (2 * kPi), t = tolerance(m.zeta, k);
+    return std::fabs(m.zeta) <= zmax && f > lo_hz * (1 + t) && f < hi_hz * (1 - t);
+  };
+  for (std::size_t i = 0; i < seed.modes.size(); ++i)
+    EXPECT_TRUE(in_a[i] || !mustPair(seed.modes[i].mode))
+        << "no partner for the seed's " << seed.modes[i].mode.nu / (2 * kPi) << " Hz\n" << listing;
+  for (std::size_t j = 0; j < ss.modes.size(); ++j)
+    EXPECT_TRUE(in_b[j] || !mustPair(ss.modes[j].mode))
+        << "no partner for the state space's " << ss.modes[j].mode.nu / (2 * kPi) << " Hz\n" << listing;
 }
 
 /// No reported mode sits on a grid point or a window edge, and none is reported with an error
@@ -127,7 +155,7 @@ TEST(SeedVerified, JeffcottOneToThousandHzFindsTheStateSpaceModes) {
   const auto ss = r.run("state_space", 0.0, 1, 1000, 9, 3);
   for (int points : {9, 10, 30, 60}) {
     const auto seed = r.run("seed_newton", 0.0, 1, 1000, points, 3);
-    expectSameModeSet(seed, ss, 8.0, std::to_string(points) + " points");
+    expectSameModeSet(seed, ss, 8.0, std::to_string(points) + " points", 1, 1000);
     expectNoGridRoot(seed, 1, 1000, points);
     ASSERT_FALSE(seed.modes.empty());
     EXPECT_NEAR(seed.modes[0].mode.nu / (2 * kPi), 28.83, 0.01) << points;
@@ -141,7 +169,7 @@ TEST(SeedVerified, JeffcottFiveToFourHundredHzHasNoSpuriousUnstableRoot) {
   const Rig r("jeffcott_damped/model.toml", {}, 0.0);
   const auto seed = r.run("seed_newton", 0.0, 5, 400, 9, 2);
   const auto ss = r.run("state_space", 0.0, 5, 400, 9, 2);
-  expectSameModeSet(seed, ss, 8.0, "5-400 Hz");
+  expectSameModeSet(seed, ss, 8.0, "5-400 Hz", 5, 400);
   expectNoGridRoot(seed, 5, 400, 9);
   for (const auto& m : seed.modes) EXPECT_GT(m.mode.zeta, 0.0) << m.mode.nu / (2 * kPi);
   // the seed's own iteration still converges to 44.72 Hz: the one warning names it as dropped
@@ -162,7 +190,7 @@ TEST(SeedVerified, SampleRotorTable9BearingsWideWindows) {
       const auto seed = r.run("seed_newton", rpm, lo, hi, points, 2);
       const auto ss = r.run("state_space", rpm, lo, hi, points, 2);
       const std::string what = std::to_string(rpm) + " rpm, " + std::to_string(lo) + "-" + std::to_string(hi) + " Hz";
-      expectSameModeSet(seed, ss, 3.0, what);
+      expectSameModeSet(seed, ss, 3.0, what, lo, hi);
       expectNoGridRoot(seed, lo, hi, points);
       for (const auto& m : seed.modes) EXPECT_GT(m.mode.zeta, 0.0) << what << ": " << m.mode.nu / (2 * kPi);
     }
@@ -173,13 +201,13 @@ TEST(SeedVerified, SampleRotorTable9BearingsWideWindows) {
 // narrow windows at 0, 8000 and 15000 rpm.
 TEST(SeedVerified, SampleRotorBenchBearingsWideAndNarrowWindows) {
   for (double rpm : {0.0, 4000.0, 8000.0, 15000.0}) {
-    const Rig r("tonnesen_lund/model.toml", benchBearings(), rpm);
+    const Rig r("tonnesen_lund/model.toml", benchBearings(), rpm, true);
     for (auto [lo, hi, points] :
          {std::tuple{20.0, 400.0, 12}, {60.0, 130.0, 7}, {150.0, 260.0, 7}, {90.0, 200.0, 9}, {40.0, 300.0, 30}}) {
       const auto seed = r.run("seed_newton", rpm, lo, hi, points, 3);
       const auto ss = r.run("state_space", rpm, lo, hi, points, 3);
       const std::string what = std::to_string(rpm) + " rpm, " + std::to_string(lo) + "-" + std::to_string(hi) + " Hz";
-      expectSameModeSet(seed, ss, 3.0, what);
+      expectSameModeSet(seed, ss, 3.0, what, lo, hi);
       expectNoGridRoot(seed, lo, hi, points);
     }
   }
