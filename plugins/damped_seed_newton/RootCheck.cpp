@@ -33,6 +33,7 @@ RootCheck checkRoot(const Window& w, double lo, double hi, double nu, double c, 
   }
   const Complex h = w.WnuAccurate(at, c) / e.Wc, r = e.W / e.Wc;
   const double m = -0.5 * h.imag();
+  out.h = h;
   if (!(std::fabs(m) > 0.0) || !std::isfinite(m)) {
     out.why = "the modal mass m_a vanishes (a fold of W: the Newton correction is undefined)";
     return out;

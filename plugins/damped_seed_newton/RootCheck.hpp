@@ -25,6 +25,7 @@ struct RootCheck {
   double singular = 0.0;  ///< sigma_min(Zhat - i c/nu I) / (sigma_max(Zhat) + |c/nu|)
   double dnu = 0.0;       ///< the correction of nu [rad/s] (the error estimate's floor)
   double zeta = 0.0;      ///< c / (2 m_a nu) with the accurate m_a
+  Complex h = 0.0;        ///< (dW/dnu) / (dW/dc) at the root (four-point dW/dnu)
   std::string why;        ///< empty when ok
 };
 

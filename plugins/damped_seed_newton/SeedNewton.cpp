@@ -273,10 +273,8 @@ DampedSearchResult SeedNewton::findModes(const DampedSystem& sys, const DampedWi
     bool duplicate = false;
     for (const auto& f : w.found()) duplicate = duplicate || std::fabs(f.nu - nu) <= 1e-8 * nu;
     if (duplicate) break;  // deflation incomplete: the scan takes over
-    const WPair e = w.raw(at_root, c);
-    const Complex h = w.WnuAccurate(at_root, c) / e.Wc;
-    w.found().push_back({nu, c, -0.5 * h.imag(), h});
-    roots.push_back({nu, c, std::max(error, std::fabs(chk.dnu)), got.iterations, std::move(at_root)});
+    w.found().push_back({nu, c, -0.5 * chk.h.imag(), chk.h});
+    roots.push_back({nu, c, std::max(error, std::fabs(chk.dnu)), got.iterations, chk.h, std::move(at_root)});
   }
   scanRoots(w, lo, hi, roots, dropped, scan);
   std::sort(roots.begin(), roots.end(), [](const Root& a, const Root& b) { return a.nu < b.nu; });

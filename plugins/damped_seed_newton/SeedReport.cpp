@@ -9,9 +9,12 @@ std::string describe(double nu, const RootCheck& chk) {
 
 namespace {
 
-bool known(const std::vector<Root>& roots, double nu, double c, double crit) {
+/// (nu, c) is a root already found: within 1e-7 in nu and 1e-6 of the root's critical damping
+/// scale 2 |m_a| nu in c.
+bool known(const std::vector<Root>& roots, double nu, double c) {
   for (const Root& r : roots)
-    if (std::fabs(r.nu - nu) <= 1e-7 * nu && std::fabs(r.c - c) <= 1e-6 * (std::fabs(c) + crit)) return true;
+    if (std::fabs(r.nu - nu) <= 1e-7 * nu && std::fabs(r.c - c) <= 1e-6 * (std::fabs(r.c) + std::fabs(r.h.imag()) * r.nu))
+      return true;
   return false;
 }
 
@@ -21,12 +24,12 @@ void scanRoots(const Window& w, double lo, double hi, std::vector<Root>& roots, 
                ScanResult& scan) {
   scan = scanWindow(w);
   for (const ScanRoot& s : scan.roots) {
+    if (known(roots, s.nu, s.c)) continue;
     Sample at = w.sample(s.nu);
     const WPair e = w.raw(at, s.c);
     if (!(std::abs(e.Wc) > 0.0)) continue;  // no damping sensitivity: the check below could not judge it
     const Complex h = w.Wnu(at, s.c) / e.Wc;
-    const double crit = std::fabs(h.imag()) * s.nu;
-    if (known(roots, s.nu, s.c, crit) || h.imag() == 0.0) continue;
+    if (h.imag() == 0.0) continue;
     double nu = s.nu, c = s.c;
     if (!polishExact(w, lo, hi, nu, c, h, true, at)) {
       nu = s.nu, c = s.c;  // the scan's own root is checked
@@ -37,15 +40,14 @@ void scanRoots(const Window& w, double lo, double hi, std::vector<Root>& roots, 
       dropped.push_back(describe(nu, chk) + ": " + chk.why);
       continue;
     }
-    if (known(roots, nu, c, crit)) continue;
-    roots.push_back({nu, c, std::max(std::fabs(nu - s.nu), std::fabs(chk.dnu)), 0, std::move(at)});
+    if (known(roots, nu, c)) continue;
+    roots.push_back({nu, c, std::max(std::fabs(nu - s.nu), std::fabs(chk.dnu)), 0, chk.h, std::move(at)});
   }
 }
 
 DampedMode makeMode(const DampedSystem& sys, const Window& w, const Root& r, std::vector<std::string>& warnings) {
   const double s0 = w.scale(), nu = r.nu, c = r.c;
-  const WPair e = w.raw(r.at, c);
-  const Complex h = w.WnuAccurate(r.at, c) / e.Wc;
+  const Complex h = r.h;
   const double m = -0.5 * h.imag();
   DampedMode mode;
   mode.nu = nu;

@@ -16,6 +16,7 @@ struct Root {
   double nu = 0.0, c = 0.0;
   double error = 0.0;  ///< estimated absolute error of nu [rad/s]
   int iterations = 0;  ///< the seed's spline iterations (0: found by the completeness scan)
+  Complex h = 0.0;     ///< (dW/dnu) / (dW/dc) there (RootCheck::h)
   Sample at;
 };
 
