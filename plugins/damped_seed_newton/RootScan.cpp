@@ -9,7 +9,7 @@ namespace whirl::plugins::seed_newton {
 
 namespace {
 
-constexpr double kMaxStep = 1.05;  // largest ratio of neighbouring scan frequencies
+constexpr double kMaxStep = 1.10;  // largest ratio of neighbouring scan frequencies
 constexpr int kMaxDepth = 6;       // bisections of one scan step
 
 struct Point {

@@ -3,7 +3,7 @@
 /// The completeness scan of a seed window (issue 16 item 2). W(nu, c) = p det(Zhat(nu) - i c/nu I)
 /// vanishes for a real c exactly where an eigenvalue lambda_j(nu) of the scaled impedance
 /// Zhat = Z / (nu^2 s) is purely imaginary, and then c = nu Im lambda_j. The scan samples the
-/// eigenvalues of Zhat over the window (the grid, filled to steps of at most 5 %), follows each
+/// eigenvalues of Zhat over the window (the grid, filled to steps of at most 10 %), follows each
 /// branch from point to point (nearest eigenvalue), bisects a step where a branch moved more than
 /// its distance from the imaginary axis (two crossings could hide there) or the pairing is
 /// ambiguous across the axis or branches cross in both directions, and solves each order
