@@ -12,6 +12,7 @@
 
 #include "DampedTestSupport.hpp"
 #include "whirl/io/ModelReader.hpp"
+#include "whirl/rotor/Pedestal.hpp"
 
 using namespace whirl;
 using whirl::test::kPi;
@@ -224,4 +225,35 @@ TEST(SeedVerified, AWindowShortOfRootsWarnsOnce) {
   EXPECT_TRUE(none.modes.empty());
   ASSERT_EQ(none.warnings.size(), 1u) << joined(none.warnings);
   EXPECT_NE(none.warnings[0].find("found 0 of the 1 modes sought"), std::string::npos) << none.warnings[0];
+}
+
+// issue 16 item 4 (a probe, not the fix): a Jeffcott rotor on massive undamped pedestals (the
+// numbers of tests/plugins/test_pedestal.cpp's JeffcottOnPedestals: massless shaft 0.6 m x 30 mm,
+// disk 20 kg, bearings 2e7 N/m on pedestals 4e6 N/m, 15 kg). The series combination has a pole
+// at sqrt((kb + kp) / mp) = 201.4 Hz inside the window; it must not be reported as a mode, and
+// the three modes the state space finds must be the seed's.
+TEST(SeedVerified, JeffcottOnPedestalsReportsNoPole) {
+  RotorModel r = test::uniformShaft(0.6, 0.03, 2);
+  for (auto& seg : r.segments) seg.mass_outer_diameter = 0.0;
+  r.bodies.push_back(RigidBody{"disk", 1, 20.0, 0.0, 0.0, 0.0});
+  for (int st : {0, 2}) r.actions.push_back(ActionStation{st, false, true, false});
+  const auto b = test::linearBearing(test::params({{"k", "2e7"}}));
+  const PedestalBearing pb(*b, PedestalProperties{15.0, 4e6, 0.0, 0.0, 0.0, 0.0});
+  const auto el = test::element("euler_distributed", test::params({{"rotary_correction", "false"}}));
+  const LevelOne l1(r, *el, 2 * kPi * 500);
+  const LevelTwo l2(l1, {{"L", 0, &pb}, {"R", 2, &pb}});
+  DampedModeRequest rq;
+  rq.speeds = {0.0};
+  rq.windows = {{2 * kPi * 2, 2 * kPi * 500}};
+  rq.points = 40;
+  rq.modes = 5;
+  rq.backward = false;
+  rq.cap_modes = false;
+  const auto seed = dampedModes(l2, *el, *test::damped("seed_newton"), rq);
+  const auto ss = dampedModes(l2, *el, *test::damped("state_space"), rq);
+  ASSERT_EQ(ss.modes.size(), 3u) << joined(ss.warnings);  // the exact modes (test_pedestal.cpp)
+  EXPECT_EQ(seed.modes.size(), 3u) << joined(seed.warnings);
+  const double pole = std::sqrt((2e7 + 4e6) / 15.0);
+  for (const auto& m : seed.modes) EXPECT_GT(std::fabs(m.mode.nu / pole - 1.0), 1e-4) << "the pole reported as a mode";
+  expectSameModeSet(seed, ss, 3.0, "pedestals", 2, 500);
 }
