@@ -279,7 +279,7 @@ DampedSearchResult SeedNewton::findModes(const DampedSystem& sys, const DampedWi
   scanRoots(w, lo, hi, roots, dropped, scan);
   std::sort(roots.begin(), roots.end(), [](const Root& a, const Root& b) { return a.nu < b.nu; });
   for (const Root& r : roots) out.modes.push_back(makeMode(sys, w, r, out.warnings));
-  const std::string summary = summaryWarning(int(out.modes.size()), win.modes, dropped, notes, scan);
+  const std::string summary = summaryWarning(window_text, int(out.modes.size()), win.modes, dropped, notes, scan);
   if (!summary.empty()) out.warnings.push_back(summary);
   return out;
 }

@@ -77,7 +77,7 @@ DampedMode makeMode(const DampedSystem& sys, const Window& w, const Root& r, std
   return mode;
 }
 
-std::string summaryWarning(int found, int sought, const std::vector<std::string>& dropped,
+std::string summaryWarning(const std::string& window, int found, int sought, const std::vector<std::string>& dropped,
                            const std::vector<std::string>& notes, const ScanResult& scan) {
   std::string out;
   auto add = [&out](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
@@ -86,7 +86,7 @@ std::string summaryWarning(int found, int sought, const std::vector<std::string>
     if (scan.below > 0.0) where = "below the window near " + hz(scan.below);
     if (scan.above > 0.0) where += (where.empty() ? "" : " and ") + std::string("above it near ") + hz(scan.above);
     add("found " + std::to_string(found) + " of the " + std::to_string(sought) +
-        " modes sought; the scan of the impedance's eigenvalues finds no further root in the window" +
+        " modes sought in " + window + "; the scan of the impedance's eigenvalues finds no further root there" +
         (where.empty() ? std::string(" and none just outside it")
                        : "; an eigenvalue branch extrapolates to a root " + where + " (not verified): widen the window there"));
   }

@@ -33,7 +33,7 @@ DampedMode makeMode(const DampedSystem& sys, const Window& w, const Root& r, std
 
 /// The window's summary warning (empty: nothing to say): modes short of `sought` and where a
 /// missed root may lie, the dropped candidates, the user starts that failed.
-std::string summaryWarning(int found, int sought, const std::vector<std::string>& dropped,
+std::string summaryWarning(const std::string& window, int found, int sought, const std::vector<std::string>& dropped,
                            const std::vector<std::string>& notes, const ScanResult& scan);
 
 }  // namespace whirl::plugins::seed_newton

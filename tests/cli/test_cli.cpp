@@ -331,10 +331,11 @@ TEST(Cli, RepeatedWarningsArePrintedOncePerKindAndKeptInFull) {
     return n;
   };
   EXPECT_EQ(count(r.out, "found 1 of the 3 modes sought"), 1) << r.out;
-  EXPECT_NE(r.out.find("0 rpm, window 1 (23 Hz - 35 Hz), forward: found 1 of the 3 modes sought in [23 Hz, 35 Hz] "
-                       "(and 4 more like it; every one in results.json)"),
+  // issue 16: seed_newton's one summary warning goes on to say where a further root may lie
+  EXPECT_NE(r.out.find("0 rpm, window 1 (23 Hz - 35 Hz), forward: found 1 of the 3 modes sought in [23 Hz, 35 Hz]"),
             std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("(and 4 more like it; every one in results.json)"), std::string::npos) << r.out;
   const std::string json = whirl::test::slurpFile(out / "results.json");
   EXPECT_EQ(count(json, "found 1 of the 3 modes sought"), 5) << "one per speed in results.json";
   for (const char* speed : {"\"0 rpm,", "\"1000 rpm,", "\"4000 rpm,"}) EXPECT_NE(json.find(speed), std::string::npos) << speed;
