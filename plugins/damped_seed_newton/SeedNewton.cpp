@@ -52,9 +52,10 @@ struct Outcome {
 
 }  // namespace
 
-// Longer than 80 lines, kept whole for now: issue 16 ("damped modes and root searches that never
-// mislead") replaces this search by one that verifies every root and counts the roots of a
-// window; it is split then, not before (splitting the code about to be replaced is churn).
+// Still longer than 80 lines: the seed's splined iteration (`iterate`) and its root loop are kept
+// as they were so that the roots they find keep their numbers (goldens); what issue 16 added -
+// verification, completeness scan, modes and the summary warning - lives in RootCheck.cpp,
+// RootScan.cpp and SeedReport.cpp. Splitting `iterate` into a class is left for later.
 DampedSearchResult SeedNewton::findModes(const DampedSystem& sys, const DampedWindow& win) const {
   DampedSearchResult out;
   const auto& g = win.grid;
