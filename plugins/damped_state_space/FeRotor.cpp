@@ -107,7 +107,7 @@ void FeRotor::number(const DampedSystem& sys, int ne) {
     cart += 2 * int(group.size());
   }
   cartesian_size_ = cart;
-  for (int s = 0; s < r.stationCount(); ++s) stations_.push_back(node_dofs_[std::size_t(s * ne)]);
+  elements_per_segment_ = ne;
   pedestal_mass_.assign(std::size_t(plane), 0.0);
   pedestal_k_ = pedestal_b_ = pedestal_mass_;
   for (std::size_t b = 0; b < supports_.size(); ++b) {

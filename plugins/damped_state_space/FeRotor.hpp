@@ -53,7 +53,7 @@ class FeRotor {
   /// Cartesian index of plane DOF p in the x and in the y plane.
   int xIndex(int p) const { return plane_x_[std::size_t(p)]; }
   int yIndex(int p) const { return plane_x_[std::size_t(p)] + offset_y_[std::size_t(p)]; }
-  const StationDofs& station(int s) const { return stations_[std::size_t(s)]; }
+  const StationDofs& station(int s) const { return node_dofs_[std::size_t(s * elements_per_segment_)]; }
 
   /// The model at spin [rad/s] with the supports' coefficients at (spin, nu) (for a bearing on
   /// a pedestal, those of the bearing on it).
@@ -76,7 +76,8 @@ class FeRotor {
 
   std::vector<int> plane_x_;    // plane DOF -> Cartesian x index
   std::vector<int> offset_y_;   // plane DOF -> distance of its y twin from the x one
-  std::vector<StationDofs> node_dofs_, stations_;
+  std::vector<StationDofs> node_dofs_;  // per FE node; station s is node s * elements_per_segment_
+  int elements_per_segment_ = 1;
   std::vector<SupportDofs> supports_;
   std::vector<Entry> mass_, stiffness_, polar_;  // one plane, plane-DOF indices
   std::vector<double> pedestal_mass_, pedestal_k_, pedestal_b_;  // per plane DOF (0 off pedestals)
