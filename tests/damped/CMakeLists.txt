@@ -2,6 +2,7 @@
 # with the two damped eigen strategies (seed_newton, state_space), damped critical speeds.
 whirl_add_test(test_damped
   test_damped_campbell.cpp
+  test_coupled_modes.cpp
   test_damped_columns.cpp
   test_damped_modes.cpp
   test_damped_response.cpp

@@ -37,6 +37,87 @@ std::optional<RootCount> OrderLineFunction::rootsBelow(double spin) const {
   return RootCount{eval_.negativeEigenvalues(WhirlPoint{spin, order_ * spin, sense_}), exact_};
 }
 
+CoupledFrequencyFunction::CoupledFrequencyFunction(const LateralSystem& system, double spin, bool count_exact)
+    : system_(system), spin_(spin), exact_(count_exact) {}
+
+WideReal CoupledFrequencyFunction::value(double nu) const {
+  ++evaluations_;
+  return system_.coupledDeterminant(spin_, nu, ws_);
+}
+
+std::optional<RootCount> CoupledFrequencyFunction::rootsBelow(double nu) const {
+  return RootCount{system_.coupledNegativeEigenvalues(spin_, nu, ws_), exact_};
+}
+
+CoupledOrderLineFunction::CoupledOrderLineFunction(const LateralSystem& system, double order, bool count_exact)
+    : system_(system), order_(order), exact_(count_exact) {}
+
+WideReal CoupledOrderLineFunction::value(double spin) const {
+  ++evaluations_;
+  return system_.coupledDeterminant(spin, order_ * spin, ws_);
+}
+
+std::optional<RootCount> CoupledOrderLineFunction::rootsBelow(double spin) const {
+  return RootCount{system_.coupledNegativeEigenvalues(spin, order_ * spin, ws_), exact_};
+}
+
+bool isotropicOver(const LateralSystem& system, const std::vector<std::pair<double, double>>& points) {
+  for (const auto& [spin, nu] : points)
+    if (!system.isotropicSupports(spin, nu)) return false;
+  return true;
+}
+
+CoupledShape coupledModeShape(const LateralSystem& system, double spin, double nu) {
+  CoupledWorkspace ws;
+  system.assembleCoupled(spin, nu, ws);
+  ws.H.factorLU();
+  const int n = ws.H.size();
+  // inverse iteration from a deterministic irregular start (as nodalNullVector)
+  std::vector<Complex> x(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double t = double(i) * 0.6180339887498949, u = double(i) * 0.4142135623730950;
+    x[std::size_t(i)] = Complex(0.63 + 0.74 * (t - std::floor(t)), 0.21 + 0.5 * (u - std::floor(u)));
+  }
+  for (int it = 0; it < 3; ++it) {
+    ws.H.solve(x, 1e-300);
+    double big = 0.0;
+    for (const Complex& v : x) big = std::max(big, std::abs(v));
+    if (!(big > 0.0) || !std::isfinite(big))
+      throw NumericalError("coupled mode shape: inverse iteration failed at " + std::to_string(radPerSecToHz(nu)) +
+                           " Hz");
+    for (Complex& v : x) v /= big;
+  }
+  std::vector<Complex> F, B;
+  system.coupledPointValues(spin, nu, x, ws, F, B);
+  const int stations = system.model().stationCount();
+  // normalise: the station deflection with the largest major radius -> major 1, and the time
+  // origin where that station is at the end of its major axis (a time shift multiplies F and B
+  // alike by e^{i phi}; phi = -(arg F + arg B) / 2 gives F and conj(B) the same argument)
+  int ref = 0;
+  double best = -1.0;
+  for (int st = 0; st < stations; ++st) {
+    const std::size_t p = std::size_t(system.stationPoint(st));
+    const double major = std::abs(F[2 * p]) + std::abs(B[2 * p]);
+    if (major > best) {
+      best = major;
+      ref = st;
+    }
+  }
+  const std::size_t rp = std::size_t(system.stationPoint(ref));
+  const Complex unit = std::polar(1.0, -0.5 * (std::arg(F[2 * rp]) + std::arg(B[2 * rp])));
+  const double scale = best > 0.0 ? best : 1.0;
+  CoupledShape out;
+  for (int st = 0; st < stations; ++st) {
+    const std::size_t p = std::size_t(system.stationPoint(st));
+    out.z.push_back(system.pointPositions()[p]);
+    for (std::size_t c : {std::size_t(0), std::size_t(1)}) {
+      const Orbit o = orbitFromWhirl(F[2 * p + c] * unit / scale, B[2 * p + c] * unit / scale);
+      (c == 0 ? out.deflection : out.slope).push_back(o);
+    }
+  }
+  return out;
+}
+
 void lateralNodalShape(const LateralSystem& system, const WhirlPoint& at, LateralWorkspace& ws,
                        std::vector<double>& x) {
   system.assemble(at, ws);
@@ -141,6 +222,18 @@ std::vector<int> modeNumbers(const CharacteristicFunction& f, const std::vector<
   return out;
 }
 
+/// A coupled mode at a root: its orbits at the stations and the direction they whirl.
+LateralMode coupledMode(const LateralSystem& system, double spin, double nu) {
+  LateralMode m;
+  m.spin = spin;
+  m.frequency = nu;
+  m.coupled = true;
+  m.orbits = coupledModeShape(system, spin, nu);
+  m.direction = orbitDirection(m.orbits.deflection);
+  m.sense = m.direction == "backward" ? Whirl::Backward : Whirl::Forward;
+  return m;
+}
+
 void collect(ModalSearchStats* stats, const SearchResult& r, const std::string& prefix) {
   if (!stats) return;
   for (const auto& w : r.warnings) stats->warnings.push_back(prefix + w);
@@ -157,6 +250,28 @@ std::vector<LateralMode> naturalFrequencies(const RotorModel& model, const Eleme
   const LateralSystem system(model, element, modelSupports(model, bearings), rq.nu_max);
   std::vector<LateralMode> out;
   for (double spin : rq.speeds) {
+    std::vector<std::pair<double, double>> points;
+    for (double nu : grid) points.emplace_back(spin, nu);
+    if (!isotropicOver(system, points)) {
+      // anisotropic supports couple the senses: one search of the coupled system, every mode
+      // labelled by the direction its stations whirl
+      const bool exact = (spin == 0.0 || system.totalPolarInertia() == 0.0) &&
+                         system.bearingsConstant({spin, rq.nu_min, Whirl::Forward}, {spin, rq.nu_max, Whirl::Forward});
+      CoupledFrequencyFunction f(system, spin, exact);
+      const SearchResult r = search.findRoots(f, grid);
+      std::ostringstream prefix;
+      prefix << radPerSecToRpm(spin) << " rpm coupled: ";
+      collect(stats, r, prefix.str());
+      if (stats) stats->evaluations += f.evaluations();
+      const std::vector<int> numbers = modeNumbers(f, grid, r.roots);
+      for (std::size_t k = 0; k < r.roots.size(); ++k) {
+        LateralMode m = coupledMode(system, spin, r.roots[k].x);
+        m.error_estimate = r.roots[k].error_estimate;
+        m.number = numbers[k];
+        out.push_back(std::move(m));
+      }
+      continue;
+    }
     for (Whirl sense : {Whirl::Forward, Whirl::Backward}) {
       if ((sense == Whirl::Forward && !rq.forward) || (sense == Whirl::Backward && !rq.backward)) continue;
       // Wittrick-Williams count is exact when the gyroscopic term cannot stiffen the rotor
@@ -197,6 +312,29 @@ std::vector<LateralMode> criticalSpeeds(const RotorModel& model, const ElementTr
   if (!(rq.order > 0.0)) throw InputError("critical speeds: the order must be positive");
   const std::vector<double> grid = makeGrid(rq.spin_min, rq.spin_max, rq.points, rq.spacing);
   const LateralSystem system(model, element, modelSupports(model, bearings), rq.order * rq.spin_max);
+  std::vector<std::pair<double, double>> points;
+  for (double spin : grid) points.emplace_back(spin, rq.order * spin);
+  if (!isotropicOver(system, points)) {
+    // anisotropic supports couple the senses: the order line crosses forward and backward
+    // modes alike (an unbalance excites both), each labelled by the direction its stations whirl
+    const bool exact = system.totalPolarInertia() == 0.0 &&
+                       system.bearingsConstant({rq.spin_min, rq.order * rq.spin_min, Whirl::Forward},
+                                               {rq.spin_max, rq.order * rq.spin_max, Whirl::Forward});
+    CoupledOrderLineFunction f(system, rq.order, exact);
+    const SearchResult r = search.findRoots(f, grid);
+    collect(stats, r, "critical speeds (coupled): ");
+    if (stats) stats->evaluations += f.evaluations();
+    std::vector<LateralMode> out;
+    const std::vector<int> numbers = modeNumbers(f, grid, r.roots);
+    for (std::size_t k = 0; k < r.roots.size(); ++k) {
+      LateralMode m = coupledMode(system, r.roots[k].x, rq.order * r.roots[k].x);
+      m.error_estimate = r.roots[k].error_estimate;
+      m.number = numbers[k];
+      out.push_back(std::move(m));
+    }
+    if (stats) stats->seconds += seconds(t0);
+    return out;
+  }
   const bool exact = (system.totalPolarInertia() == 0.0 || rq.sense == Whirl::Backward) &&
                      system.bearingsConstant({rq.spin_min, rq.order * rq.spin_min, rq.sense},
                                              {rq.spin_max, rq.order * rq.spin_max, rq.sense});

@@ -171,6 +171,25 @@ Matrix4d LateralSystem::spanTransfer(const Span& s, const WhirlPoint& at, Latera
 }
 
 void LateralSystem::assemble(const WhirlPoint& at, LateralWorkspace& ws) const {
+  assembleRotor(at, ws);
+  for (const Support& sup : supports_) {
+    const BearingCoefficients c = sup.bearing->coefficients(at.spin, at.nu);
+    if (!isIsotropicStiffness(c)) {
+      std::ostringstream os;
+      os << sup.origin << ": bearing '" << sup.name
+         << "' is anisotropic at " << radPerSecToRpm(at.spin) << " rpm, " << radPerSecToHz(at.nu)
+         << " Hz (Kxx != Kyy or Kxy != -Kyx); the whirl-decoupled analysis needs isotropic "
+            "bearings";
+      throw InputError(os.str());
+    }
+    const int node = point_node_[std::size_t(station_point_[std::size_t(sup.station)])];
+    ws.K.add(2 * node, 2 * node, 0.5 * (c.K(0, 0) + c.K(1, 1)));
+    ws.K.add(2 * node + 1, 2 * node + 1, 0.5 * (c.K_angular(0, 0) + c.K_angular(1, 1)));
+  }
+  for (int d : fixed_dofs_) ws.K.constrain(d);
+}
+
+void LateralSystem::assembleRotor(const WhirlPoint& at, LateralWorkspace& ws) const {
   const int n = dofCount();
   if (ws.K.size() != n) {
     ws.K.resize(n, 3, 3);
@@ -198,21 +217,96 @@ void LateralSystem::assemble(const WhirlPoint& at, LateralWorkspace& ws) const {
     ws.K.add(th, w, -nu2 * ni.mass_offset);
     ws.K.add(th, th, -nu2 * ni.transverse + gyro * ni.polar);
   }
-  for (const Support& sup : supports_) {
-    const BearingCoefficients c = sup.bearing->coefficients(at.spin, at.nu);
-    if (!isIsotropicStiffness(c)) {
-      std::ostringstream os;
-      os << sup.origin << ": bearing '" << sup.name
-         << "' is anisotropic at " << radPerSecToRpm(at.spin) << " rpm, " << radPerSecToHz(at.nu)
-         << " Hz (Kxx != Kyy or Kxy != -Kyx); the whirl-decoupled analysis needs isotropic "
-            "bearings";
-      throw InputError(os.str());
-    }
-    const int node = point_node_[std::size_t(station_point_[std::size_t(sup.station)])];
-    ws.K.add(2 * node, 2 * node, 0.5 * (c.K(0, 0) + c.K(1, 1)));
-    ws.K.add(2 * node + 1, 2 * node + 1, 0.5 * (c.K_angular(0, 0) + c.K_angular(1, 1)));
+}
+
+bool LateralSystem::isotropicSupports(double spin, double nu) const {
+  for (const Support& sup : supports_)
+    if (!isIsotropicStiffness(sup.bearing->coefficients(spin, nu))) return false;
+  return true;
+}
+
+namespace {
+/// Coupled-system index of a whirl-system DOF d (2 per node: w, theta) of one sense.
+inline int coupledIndex(int d, int sense_offset) { return 4 * (d / 2) + sense_offset + d % 2; }
+}  // namespace
+
+void LateralSystem::assembleCoupled(double spin, double nu, CoupledWorkspace& ws) const {
+  assembleRotor({spin, nu, Whirl::Forward}, ws.forward);
+  assembleRotor({spin, nu, Whirl::Backward}, ws.backward);
+  const int n = dofCount();
+  if (ws.H.size() != 2 * n) {
+    ws.H.resize(2 * n, 5, 5);
+    ws.scratch.resize(2 * n, 5, 5);
+  } else {
+    ws.H.setZero();
   }
-  for (int d : fixed_dofs_) ws.K.constrain(d);
+  // the two senses' rotor parts (band 3 in the 2-per-node numbering -> band 5 here)
+  for (int i = 0; i < n; ++i) {
+    for (int j = std::max(0, i - 3); j <= std::min(n - 1, i + 3); ++j) {
+      ws.H.add(coupledIndex(i, 0), coupledIndex(j, 0), ws.forward.K.get(i, j));
+      ws.H.add(coupledIndex(i, 2), coupledIndex(j, 2), ws.backward.K.get(i, j));
+    }
+  }
+  // the supports: symmetric stiffness part in whirl components
+  auto add = [&](int d, const Matrix2d& K) {
+    const double a = 0.5 * (K(0, 0) + K(1, 1));
+    const Complex b(0.5 * (K(0, 0) - K(1, 1)), 0.5 * (K(0, 1) + K(1, 0)));
+    const int f = coupledIndex(d, 0), bw = coupledIndex(d, 2);
+    ws.H.add(f, f, a);
+    ws.H.add(bw, bw, a);
+    ws.H.add(f, bw, b);
+    ws.H.add(bw, f, std::conj(b));
+  };
+  for (const Support& sup : supports_) {
+    const BearingCoefficients c = sup.bearing->coefficients(spin, nu);
+    const int node = point_node_[std::size_t(station_point_[std::size_t(sup.station)])];
+    add(2 * node, c.K);
+    add(2 * node + 1, c.K_angular);
+  }
+  for (int d : fixed_dofs_) {
+    ws.H.constrain(coupledIndex(d, 0));
+    ws.H.constrain(coupledIndex(d, 2));
+  }
+}
+
+WideReal LateralSystem::coupledDeterminant(double spin, double nu, CoupledWorkspace& ws) const {
+  assembleCoupled(spin, nu, ws);
+  ws.H.factorLU();
+  WideReal det = ws.H.determinant();
+  coupledPedestalTerms(spin, nu, &det, nullptr);
+  return det;
+}
+
+long LateralSystem::coupledNegativeEigenvalues(double spin, double nu, CoupledWorkspace& ws) const {
+  assembleCoupled(spin, nu, ws);
+  long neg = ws.H.negativeEigenvalueCount(ws.scratch);
+  coupledPedestalTerms(spin, nu, nullptr, &neg);
+  return neg;
+}
+
+void LateralSystem::coupledPedestalTerms(double spin, double nu, WideReal* det, long* negatives) const {
+  for (std::size_t i : pedestal_supports_)
+    for (const Matrix2d& S : pedestalClampedBlocks(*supports_[i].bearing, spin, nu))
+      foldClampedBlock(S, true, det, negatives);
+}
+
+void LateralSystem::coupledPointValues(double spin, double nu, const std::vector<Complex>& x, CoupledWorkspace& ws,
+                                       std::vector<Complex>& forward, std::vector<Complex>& backward) const {
+  // pointValues() is linear in the nodal vector: propagate real and imaginary parts per sense
+  const int n = dofCount();
+  std::vector<double> re(static_cast<std::size_t>(n)), im(static_cast<std::size_t>(n));
+  auto sense = [&](int offset, Whirl w, LateralWorkspace& lw, std::vector<Complex>& out) {
+    for (int d = 0; d < n; ++d) {
+      re[std::size_t(d)] = x[std::size_t(coupledIndex(d, offset))].real();
+      im[std::size_t(d)] = x[std::size_t(coupledIndex(d, offset))].imag();
+    }
+    const WhirlPoint at{spin, nu, w};
+    const std::vector<double> r = pointValues(at, re, lw), i = pointValues(at, im, lw);
+    out.resize(r.size());
+    for (std::size_t k = 0; k < r.size(); ++k) out[k] = Complex(r[k], i[k]);
+  };
+  sense(0, Whirl::Forward, ws.forward, forward);
+  sense(2, Whirl::Backward, ws.backward, backward);
 }
 
 std::vector<double> LateralSystem::pointValues(const WhirlPoint& at, const std::vector<double>& x,
@@ -261,11 +355,8 @@ long LateralSystem::negativeEigenvalues(const WhirlPoint& at, LateralWorkspace& 
 
 void LateralSystem::pedestalTerms(const WhirlPoint& at, WideReal* det, long* negatives) const {
   for (std::size_t i : pedestal_supports_) {
-    for (const Matrix2d& S : pedestalClampedBlocks(*supports_[i].bearing, at.spin, at.nu)) {
-      const double s = 0.5 * (S(0, 0) + S(1, 1));
-      if (det) *det *= s;
-      if (negatives && s < 0.0) ++*negatives;
-    }
+    for (const Matrix2d& S : pedestalClampedBlocks(*supports_[i].bearing, at.spin, at.nu))
+      foldClampedBlock(S, false, det, negatives);
   }
 }
 

@@ -174,19 +174,8 @@ void LevelTwoFrequencyFunction::pedestalTerms(double nu, WideReal* f, long* nega
   // the pedestals as degrees of freedom (pedestalClampedBlocks): one whirl component of each
   // isotropic clamped block per decoupled problem, the whole 2x2 block in the coupled one
   for (const auto& b : l2_.bearings()) {
-    for (const Matrix2d& S : pedestalClampedBlocks(*b.bearing, spin_, nu)) {
-      if (problem_ == WhirlProblem::Coupled) {
-        const double det = S.determinant(), trace = S.trace();
-        if (f) *f *= det;
-        // eigenvalues of the symmetric 2x2: opposite signs if det < 0, else both of the trace's sign
-        // (one of them zero if det = 0)
-        if (negatives) *negatives += det < 0.0 ? 1 : (trace < 0.0 ? (det > 0.0 ? 2 : 1) : 0);
-      } else {
-        const double s = 0.5 * S.trace();
-        if (f) *f *= s;
-        if (negatives && s < 0.0) ++*negatives;
-      }
-    }
+    for (const Matrix2d& S : pedestalClampedBlocks(*b.bearing, spin_, nu))
+      foldClampedBlock(S, problem_ == WhirlProblem::Coupled, f, negatives);
   }
 }
 

@@ -61,6 +61,20 @@ std::vector<Matrix2d> pedestalClampedBlocks(const BearingImpedance& bearing, dou
   return out;
 }
 
+void foldClampedBlock(const Matrix2d& S, bool coupled, WideReal* det, long* negatives) {
+  if (coupled) {
+    const double d = S.determinant(), trace = S.trace();
+    if (det) *det *= d;
+    // eigenvalues of the symmetric 2x2: opposite signs if det < 0, else both of the trace's sign
+    // (one of them zero if det = 0)
+    if (negatives) *negatives += d < 0.0 ? 1 : (trace < 0.0 ? (d > 0.0 ? 2 : 1) : 0);
+  } else {
+    const double s = 0.5 * S.trace();
+    if (det) *det *= s;
+    if (negatives && s < 0.0) ++*negatives;
+  }
+}
+
 const BearingImpedance& countedStiffnessSource(const BearingImpedance& bearing, double spin_a, double nu_a,
                                                double spin_b, double nu_b) {
   const auto* pb = dynamic_cast<const PedestalBearing*>(&bearing);

@@ -124,24 +124,12 @@ const char* stability(double zeta, double neutral) {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One row per mode; a NaN cell is a blank (CSV), null (JSON).
-/// The direction of whirl of a mode from its orbits at the action stations (deflections whose
-/// major radius is at least 1e-3 of the largest): "forward" or "backward" if every one whirls
-/// that way (|minor| > 1e-6 major), "mixed" otherwise (some each way, or a straight line).
+/// The direction of whirl of a mode from its deflection orbits at the action stations.
 std::string orbitDirection(const DampedModeResult& m) {
-  double big = 0.0;
+  std::vector<Orbit> deflections;
   for (std::size_t i = 0; i < m.orbits.size(); ++i)
-    if (!m.dofs[i].slope) big = std::max(big, m.orbits[i].major);
-  int forward = 0, backward = 0, other = 0;
-  for (std::size_t i = 0; i < m.orbits.size(); ++i) {
-    const Orbit& o = m.orbits[i];
-    if (m.dofs[i].slope || !(o.major >= 1e-3 * big)) continue;
-    if (o.minor > 1e-6 * o.major) ++forward;
-    else if (o.minor < -1e-6 * o.major) ++backward;
-    else ++other;
-  }
-  if (forward > 0 && backward == 0 && other == 0) return "forward";
-  if (backward > 0 && forward == 0 && other == 0) return "backward";
-  return "mixed";
+    if (!m.dofs[i].slope) deflections.push_back(m.orbits[i]);
+  return whirl::orbitDirection(deflections);
 }
 
 void addModeRows(Table& t, const std::string& key, const DampedModeRun& run, const Units& u, double neutral) {

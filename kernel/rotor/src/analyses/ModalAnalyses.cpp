@@ -3,6 +3,7 @@
 // mode shapes at the stations.
 #include "whirl/rotor/analyses/ModalTables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -57,6 +58,34 @@ const TableSpecPtr& mode_shapes::criticalSpec() {
   return t;
 }
 
+namespace {
+std::vector<ColumnSpec> orbitColumns() {
+  return {infoColumn("analysis"), keyColumn("speed", ColumnUnit::fixed("rpm"), 8), modeColumn(),
+          valueColumn("frequency", ColumnUnit::fixed("Hz"), 8), infoColumn("whirl"), keyColumn("station"),
+          valueColumn("z", ColumnUnit::of(Quantity::Length)), keyColumn("dof"), valueColumn("major", ColumnUnit::fixed("-")),
+          valueColumn("minor", ColumnUnit::fixed("-")), valueColumn("inclination", ColumnUnit::fixed("deg"), 5),
+          valueColumn("phase", ColumnUnit::fixed("deg"), 5), valueColumn("ellipticity", ColumnUnit::fixed("-"), 4)};
+}
+}  // namespace
+
+const TableSpecPtr& coupled_orbits::spec() {
+  static const TableSpecPtr t = declareTable(
+      "coupled_mode_orbits",
+      "Coupled mode shapes (anisotropic bearings): orbits at the stations, largest deflection major radius = 1; "
+      "minor > 0 forward, < 0 backward whirl",
+      orbitColumns(), TableOutput::Files);
+  return t;
+}
+
+const TableSpecPtr& coupled_orbits::criticalSpec() {
+  static const TableSpecPtr t = declareTable(
+      "coupled_critical_orbits",
+      "Coupled critical-speed mode shapes (anisotropic bearings): orbits at the stations, largest deflection major "
+      "radius = 1; minor > 0 forward, < 0 backward whirl",
+      orbitColumns(), TableOutput::Files);
+  return t;
+}
+
 }  // namespace tables
 
 namespace rotor_analyses {
@@ -72,11 +101,58 @@ void addModeShapeRows(Table& t, const Units& u, const std::string& analysis, con
   }
 }
 
+/// The whirl column of a mode: the sense searched, or for a coupled mode the direction its
+/// stations whirl ("forward", "backward", "planar" or "mixed").
+std::string whirlLabel(const LateralMode& m) { return m.coupled ? m.direction : std::string(name(m.sense)); }
+
+/// Orbit rows of a coupled mode: deflection and slope at every station.
+void addOrbitRows(Table& t, const Units& u, const std::string& analysis, const LateralMode& m) {
+  const std::string slope = "slope [" + u.label(Quantity::Slope) + "]";
+  const double to_slope = u.fromSI(Quantity::Slope, 1.0);
+  for (std::size_t st = 0; st < m.orbits.z.size(); ++st) {
+    for (int c = 0; c < 2; ++c) {
+      const Orbit& o = c == 0 ? m.orbits.deflection[st] : m.orbits.slope[st];
+      const double scale = c == 0 ? 1.0 : to_slope;
+      t.rows.push_back({analysis, radPerSecToRpm(m.spin), long(m.number), radPerSecToHz(m.frequency), whirlLabel(m),
+                        long(st + 1), u.fromSI(Quantity::Length, m.orbits.z[st]),
+                        std::string(c == 0 ? "deflection" : slope), o.major * scale, o.minor * scale,
+                        o.inclination * kDeg, o.phase * kDeg, o.ellipticity});
+    }
+  }
+}
+
+/// The report lines that say where modes were coupled and which of them do not whirl forward.
+/// `order_line`: critical speeds (each mode at its own speed; no list of speeds).
+void noteCoupled(Results& r, const std::vector<LateralMode>& modes, const std::string& table, bool order_line) {
+  std::vector<double> speeds;
+  std::string against;  // coupled modes that do not whirl forward
+  for (const auto& m : modes) {
+    if (!m.coupled) continue;
+    if (speeds.empty() || speeds.back() != m.spin) speeds.push_back(m.spin);
+    if (m.direction != "forward")
+      against += std::string(against.empty() ? "" : ", ") + "mode " + std::to_string(m.number) +
+                 (order_line ? "" : " at " + roundTrip(radPerSecToRpm(m.spin)) + " rpm") + " " + m.direction;
+  }
+  if (speeds.empty()) return;
+  std::string where;
+  if (!order_line) {
+    for (double s : speeds) where += (where.empty() ? "" : ", ") + roundTrip(radPerSecToRpm(s));
+    where = " (at " + where + " rpm)";
+  }
+  r.line("  anisotropic bearings couple forward and backward whirl" + where +
+         ": those modes are numbered together by frequency, their whirl is the direction the stations' orbits turn "
+         "(planar: straight lines; mixed: not all one way), their orbits are in " + table +
+         "; bearings enter with their symmetric stiffness part");
+  if (!against.empty()) r.line("  coupled modes not whirling forward: " + against);
+}
+
 /// Renumbers modes 1, 2, ... within each (speed, whirl sense) after groups were merged.
 void renumber(std::vector<LateralMode>& modes) {
   int number = 0;
   for (std::size_t i = 0; i < modes.size(); ++i) {
-    const bool next = i == 0 || modes[i].spin != modes[i - 1].spin || modes[i].sense != modes[i - 1].sense;
+    const bool next = i == 0 || modes[i].spin != modes[i - 1].spin ||
+                      (!modes[i].coupled && modes[i].sense != modes[i - 1].sense) ||
+                      modes[i].coupled != modes[i - 1].coupled;
     number = next ? 1 : number + 1;
     modes[i].number = number;
   }
@@ -104,23 +180,31 @@ class NaturalFrequencies final : public Analysis {
       return naturalFrequencies(rotor.model(), rotor.element(), rotor.bearings(), rotor.search(), one, &stats);
     });
     if (sweep_.groups.size() > 1) {
-      mergeGroupRoots(modes, [](const LateralMode& m) { return std::make_tuple(m.spin, m.sense == Whirl::Forward ? 0 : 1); },
+      mergeGroupRoots(modes,
+                      [](const LateralMode& m) {
+                        return std::make_tuple(m.spin, m.coupled ? 2 : (m.sense == Whirl::Forward ? 0 : 1));
+                      },
                       [](const LateralMode& m) { return m.frequency; });
       renumber(modes);
     }
     const Units& out = rotor.outputUnits();
     Table t = makeTable(tables::natural_frequencies::spec(), out);
     Table shapes = makeTable(tables::mode_shapes::spec(), out);
+    Table orbits = makeTable(tables::coupled_orbits::spec(), out);
     for (const auto& m : modes) {
-      t.rows.push_back({radPerSecToRpm(m.spin), std::string(name(m.sense)), long(m.number), radPerSecToHz(m.frequency),
+      t.rows.push_back({radPerSecToRpm(m.spin), whirlLabel(m), long(m.number), radPerSecToHz(m.frequency),
                         radPerSecToRpm(m.frequency), radPerSecToHz(m.error_estimate)});
-      if (rq_.shapes) addModeShapeRows(shapes, out, "natural_frequencies", m);
+      if (rq_.shapes && m.coupled) addOrbitRows(orbits, out, "natural_frequencies", m);
+      else if (rq_.shapes) addModeShapeRows(shapes, out, "natural_frequencies", m);
     }
     Results r;
     const std::string name = t.name;
     r.add(std::move(t));
+    noteCoupled(r, modes, orbits.name, false);
     reportSearch(r, stats, name);
-    if (rq_.shapes) r.add(std::move(shapes));
+    // a run whose modes are all coupled has orbits instead of plane shapes
+    if (rq_.shapes && (!shapes.rows.empty() || orbits.rows.empty())) r.add(std::move(shapes));
+    if (rq_.shapes && !orbits.rows.empty()) r.add(std::move(orbits));
     return r;
   }
 
@@ -159,19 +243,27 @@ class CriticalSpeeds final : public Analysis {
       for (std::size_t i = 0; i < modes.size(); ++i) modes[i].number = int(i + 1);
     }
     const Units& out = rotor.outputUnits();
+    const bool coupled = std::any_of(modes.begin(), modes.end(), [](const LateralMode& m) { return m.coupled; });
     Table t = makeTable(tables::critical_speeds::spec(), out,
-                        {{"order", significant(rq_.order)}, {"whirl", rq_.sense == Whirl::Forward ? "forward" : "backward"}});
+                        {{"order", significant(rq_.order)},
+                         {"whirl", coupled ? "coupled forward and backward"
+                                           : (rq_.sense == Whirl::Forward ? "forward" : "backward")}});
     Table shapes = makeTable(tables::mode_shapes::criticalSpec(), out);
+    Table orbits = makeTable(tables::coupled_orbits::criticalSpec(), out);
     for (const auto& m : modes) {
       t.rows.push_back({signed_order_, long(m.number), radPerSecToRpm(m.spin), radPerSecToHz(m.frequency),
                         radPerSecToRpm(m.error_estimate)});
-      if (rq_.shapes) addModeShapeRows(shapes, out, "critical_speeds", m);
+      if (rq_.shapes && m.coupled) addOrbitRows(orbits, out, "critical_speeds", m);
+      else if (rq_.shapes) addModeShapeRows(shapes, out, "critical_speeds", m);
     }
     Results r;
     const std::string name = t.name;
     r.add(std::move(t));
+    noteCoupled(r, modes, orbits.name, true);
     reportSearch(r, stats, name);
-    if (rq_.shapes) r.add(std::move(shapes));
+    // a run whose modes are all coupled has orbits instead of plane shapes
+    if (rq_.shapes && (!shapes.rows.empty() || orbits.rows.empty())) r.add(std::move(shapes));
+    if (rq_.shapes && !orbits.rows.empty()) r.add(std::move(orbits));
     return r;
   }
 
@@ -192,7 +284,7 @@ AnalysisInfo naturalFrequenciesInfo() {
   declareSweep(a.schema, SweepAxis::Frequency, kFrequencyWindow);
   declareWhirl(a.schema, "both");
   a.schema.boolean("mode_shapes", true, "write the mode shapes at the stations (mode_shapes.csv)");
-  a.tables = {tables::natural_frequencies::spec(), tables::mode_shapes::spec()};
+  a.tables = {tables::natural_frequencies::spec(), tables::mode_shapes::spec(), tables::coupled_orbits::spec()};
   a.figures = rotor_figures::naturalFrequencyFigures;
   return a;
 }
@@ -207,7 +299,8 @@ AnalysisInfo criticalSpeedsInfo() {
                 "order of the line: whirl frequency = |order| x speed; 1: synchronous forward whirl, -1: synchronous "
                 "backward whirl; not 0");
   a.schema.boolean("mode_shapes", true, "write the critical-speed mode shapes (critical_speed_shapes.csv)");
-  a.tables = {tables::critical_speeds::spec(), tables::mode_shapes::criticalSpec()};
+  a.tables = {tables::critical_speeds::spec(), tables::mode_shapes::criticalSpec(),
+              tables::coupled_orbits::criticalSpec()};
   a.figures = rotor_figures::criticalSpeedFigures;
   return a;
 }

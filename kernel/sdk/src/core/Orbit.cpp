@@ -1,5 +1,6 @@
 #include "whirl/core/Orbit.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace whirl {
@@ -18,6 +19,22 @@ Orbit orbitFromWhirl(std::complex<double> a, std::complex<double> b) {
   const double hi = std::max(ma, mb);
   o.ellipticity = hi > 0.0 ? std::min(ma, mb) / hi : 0.0;
   return o;
+}
+
+const char* orbitDirection(const std::vector<Orbit>& deflections) {
+  double big = 0.0;
+  for (const Orbit& o : deflections) big = std::max(big, o.major);
+  int forward = 0, backward = 0, other = 0;
+  for (const Orbit& o : deflections) {
+    if (!(o.major >= 1e-3 * big)) continue;
+    if (o.minor > 1e-6 * o.major) ++forward;
+    else if (o.minor < -1e-6 * o.major) ++backward;
+    else ++other;
+  }
+  if (forward > 0 && backward == 0 && other == 0) return "forward";
+  if (backward > 0 && forward == 0 && other == 0) return "backward";
+  if (other > 0 && forward == 0 && backward == 0) return "planar";
+  return "mixed";
 }
 
 void whirlFromCartesian(std::complex<double> x, std::complex<double> y, std::complex<double>& a,

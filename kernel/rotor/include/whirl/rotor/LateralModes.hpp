@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "whirl/core/Orbit.hpp"
 #include "whirl/search/Grid.hpp"
 #include "whirl/rotor/LateralSystem.hpp"
 #include "whirl/search/EigenStrategy.hpp"
@@ -21,9 +22,23 @@ struct ModeShape {
   std::vector<int> station_node;   ///< point index of every station
 };
 
+/// The shape of a coupled mode (anisotropic supports): the orbit of the deflection and of the
+/// slope at every station, normalised so that the largest station deflection has major radius 1
+/// and t = 0 is when that station is at the end of its major axis (its phase = its inclination).
+struct CoupledShape {
+  std::vector<double> z;        ///< station positions [m]
+  std::vector<Orbit> deflection;
+  std::vector<Orbit> slope;     ///< radii in [1/m]
+};
+
 struct LateralMode {
   double spin = 0.0;             ///< [rad/s]
+  /// Decoupled modes: the whirl sense searched. Coupled modes: Backward if every station
+  /// whirls backward (orbitDirection), Forward otherwise; `direction` says which.
   Whirl sense = Whirl::Forward;
+  bool coupled = false;          ///< forward and backward whirl coupled by anisotropic supports
+  std::string direction;         ///< coupled: orbitDirection of the station deflections
+  CoupledShape orbits;           ///< coupled modes only (then `shape` is empty)
   double frequency = 0.0;        ///< natural frequency [rad/s]; for critical speeds = order*spin
   double error_estimate = 0.0;   ///< of the searched variable [rad/s]
   int number = 0;                ///< 1-based mode number within (speed, sense) in the window, by
@@ -91,6 +106,47 @@ class WHIRL_API OrderLineFunction : public CharacteristicFunction {
   mutable LateralEvaluator eval_;
   mutable long evaluations_ = 0;
 };
+
+/// f(nu) = det H(Omega, nu) (LateralSystem::assembleCoupled) at fixed spin: both whirl senses
+/// coupled by anisotropic supports.
+class WHIRL_API CoupledFrequencyFunction : public CharacteristicFunction {
+ public:
+  CoupledFrequencyFunction(const LateralSystem& system, double spin, bool count_exact);
+  WideReal value(double nu) const override;
+  std::optional<RootCount> rootsBelow(double nu) const override;
+  long evaluations() const { return evaluations_; }
+
+ private:
+  const LateralSystem& system_;
+  double spin_;
+  bool exact_;
+  mutable CoupledWorkspace ws_;
+  mutable long evaluations_ = 0;
+};
+
+/// f(Omega) = det H(Omega, order*Omega): coupled critical speeds on an order line.
+class WHIRL_API CoupledOrderLineFunction : public CharacteristicFunction {
+ public:
+  CoupledOrderLineFunction(const LateralSystem& system, double order, bool count_exact);
+  WideReal value(double spin) const override;
+  std::optional<RootCount> rootsBelow(double spin) const override;
+  long evaluations() const { return evaluations_; }
+
+ private:
+  const LateralSystem& system_;
+  double order_;
+  bool exact_;
+  mutable CoupledWorkspace ws_;
+  mutable long evaluations_ = 0;
+};
+
+/// The orbits at the stations of a coupled mode at a root of det H, by complex inverse
+/// iteration on the band LU of H.
+WHIRL_API CoupledShape coupledModeShape(const LateralSystem& system, double spin, double nu);
+
+/// True if every support of `system` is isotropic at every (spin, nu) of the list: the whirl
+/// senses are then decoupled over it.
+WHIRL_API bool isotropicOver(const LateralSystem& system, const std::vector<std::pair<double, double>>& points);
 
 /// Mode shape at a root, by inverse iteration on the band LU of K_s.
 WHIRL_API ModeShape lateralModeShape(const LateralSystem& system, const WhirlPoint& at);

@@ -44,6 +44,14 @@ struct LateralWorkspace {
   std::vector<double> vector;
 };
 
+/// Scratch storage for the coupled (anisotropic) system: the two whirl senses' rotor parts and
+/// the Hermitian matrix that joins them.
+struct CoupledWorkspace {
+  LateralWorkspace forward, backward;
+  BandMatrix<Complex> H;
+  BandMatrix<Complex> scratch;
+};
+
 class WHIRL_API LateralSystem {
  public:
   /// @param supports bearings acting on the rotor (isotropic stiffness part is used)
@@ -69,6 +77,37 @@ class WHIRL_API LateralSystem {
   /// Assemble K_s(Omega, nu) into ws.K. Bearings enter through their conservative
   /// isotropic stiffness; an anisotropic bearing is an InputError (it couples the senses).
   void assemble(const WhirlPoint& at, LateralWorkspace& ws) const;
+
+  /// True if every support's stiffness is isotropic (isIsotropicStiffness) at (spin, nu): the
+  /// whirl senses are then decoupled and assemble() applies.
+  bool isotropicSupports(double spin, double nu) const;
+
+  /// Assemble the coupled dynamic stiffness H(Omega, nu) of both whirl senses into ws.H, for
+  /// anisotropic supports. With x + i y = F e^{i nu t} + conj(B) e^{-i nu t} at every node, the
+  /// unknowns are the forward (F) and backward (B) components; per node the order is
+  /// (F_w, F_theta, B_w, B_theta), so H is a band matrix of half-bandwidth 5 and size
+  /// 2 dofCount(). Its diagonal blocks are the forward and backward K_s without supports; each
+  /// support adds, per lineal and angular block of its symmetric stiffness part (the
+  /// conservative part: damping and the skew, circulatory part are dropped as in assemble()),
+  /// a = (Kxx + Kyy)/2 on both diagonals and b = (Kxx - Kyy)/2 + i (Kxy + Kyx)/2 at (F, B),
+  /// conj(b) at (B, F). H is Hermitian: its determinant is real and its inertia count is the
+  /// Wittrick-Williams count of the coupled system; with isotropic supports it is unitarily
+  /// the block diagonal of the two senses' K_s (b = 0).
+  void assembleCoupled(double spin, double nu, CoupledWorkspace& ws) const;
+
+  /// det H(Omega, nu) times the pedestal terms (assembles and factors ws.H).
+  WideReal coupledDeterminant(double spin, double nu, CoupledWorkspace& ws) const;
+  /// Negative eigenvalues of H(Omega, nu) plus those of the pedestal terms.
+  long coupledNegativeEigenvalues(double spin, double nu, CoupledWorkspace& ws) const;
+  /// The pedestals of the coupled system: each clamped block's determinant and inertia
+  /// (foldClampedBlock, coupled).
+  void coupledPedestalTerms(double spin, double nu, WideReal* det, long* negatives) const;
+
+  /// Forward and backward components (w, theta) at every point of a coupled nodal solution
+  /// `x` (size 2 dofCount(), order of assembleCoupled), propagated through the spans as
+  /// pointValues() does for each sense. Each output has 2 pointCount() values.
+  void coupledPointValues(double spin, double nu, const std::vector<Complex>& x, CoupledWorkspace& ws,
+                          std::vector<Complex>& forward, std::vector<Complex>& backward) const;
 
   /// det K_s(Omega, nu) (assembles and factors ws.K).
   WideReal determinant(const WhirlPoint& at, LateralWorkspace& ws) const;
@@ -110,6 +149,8 @@ class WHIRL_API LateralSystem {
   const ElementTransfer& element_;
   std::vector<Support> supports_;
   Matrix4d spanTransfer(const Span& s, const WhirlPoint& at, LateralWorkspace& ws) const;
+  /// The rotor part of K_s (spans and nodal inertias, no supports, no constraints) into ws.K.
+  void assembleRotor(const WhirlPoint& at, LateralWorkspace& ws) const;
   Matrix4d pointTransfer(int point, const WhirlPoint& at) const;
   void applyPointTransfer(int point, const WhirlPoint& at, Matrix4d& T) const;  ///< T <- P T
   // construction steps, in this order

@@ -11,6 +11,7 @@
 #include "whirl/bearing/BearingImpedance.hpp"
 #include "whirl/bearing/PedestalProperties.hpp"
 #include "whirl/core/Units.hpp"
+#include "whirl/core/WideReal.hpp"
 
 namespace whirl {
 
@@ -46,6 +47,13 @@ class WHIRL_API PedestalBearing final : public BearingImpedance {
 /// pair is damped at (spin, nu): damping keeps the pole off the real frequency axis (and S is
 /// then not the factor to remove).
 WHIRL_API std::vector<Matrix2d> pedestalClampedBlocks(const BearingImpedance& bearing, double spin, double nu);
+
+/// Folds one clamped block S (from pedestalClampedBlocks) into a conservative characteristic
+/// function: `coupled` (both whirl senses in one system, anisotropic supports) multiplies det S
+/// into `det` and adds the number of negative eigenvalues of S to `negatives`; decoupled (one
+/// whirl sense of an isotropic system) uses its isotropic part trace(S) / 2 once. Either
+/// pointer may be null.
+WHIRL_API void foldClampedBlock(const Matrix2d& S, bool coupled, WideReal* det, long* negatives);
 
 /// The bearing whose stiffness must not change between (spin_a, nu_a) and (spin_b, nu_b) for a
 /// conservative root count over that range to be exact: for a pedestal pair undamped at both

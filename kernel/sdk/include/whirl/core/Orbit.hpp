@@ -4,6 +4,7 @@
 /// 8.3): the complex position x + i y = a e^{i nu t} + conj(b) e^{-i nu t}, a = forward and
 /// b = backward component.
 #include <complex>
+#include <vector>
 
 #include "whirl/core/Export.hpp"
 
@@ -18,6 +19,12 @@ struct Orbit {
 };
 
 WHIRL_API Orbit orbitFromWhirl(std::complex<double> forward, std::complex<double> backward);
+
+/// The direction of whirl of a mode from the orbits of its deflections (slopes excluded by the
+/// caller): of the orbits whose major radius is at least 1e-3 of the largest, "forward" or
+/// "backward" if every one whirls that way (|minor| > 1e-6 major), "planar" if every one is a
+/// straight line (|minor| <= 1e-6 major), "mixed" otherwise.
+WHIRL_API const char* orbitDirection(const std::vector<Orbit>& deflections);
 
 /// Whirl components from Cartesian complex amplitudes x, y (x = a + b, y = -i a + i b).
 WHIRL_API void whirlFromCartesian(std::complex<double> x, std::complex<double> y,

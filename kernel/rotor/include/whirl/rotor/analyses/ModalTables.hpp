@@ -26,6 +26,14 @@ WHIRL_API const TableSpecPtr& spec();          ///< mode_shapes
 WHIRL_API const TableSpecPtr& criticalSpec();  ///< critical_speed_shapes
 }  // namespace mode_shapes
 
+/// coupled_mode_orbits (natural_frequencies) and coupled_critical_orbits (critical_speeds):
+/// the orbit of every station's deflection and slope for modes coupled by anisotropic supports.
+namespace coupled_orbits {
+enum Column { Analysis, Speed, Mode, Frequency, Whirl, Station, Z, Dof, Major, Minor, Inclination, Phase, Ellipticity };
+WHIRL_API const TableSpecPtr& spec();          ///< coupled_mode_orbits
+WHIRL_API const TableSpecPtr& criticalSpec();  ///< coupled_critical_orbits
+}  // namespace coupled_orbits
+
 /// static_loads: the static load and moment on every bearing.
 namespace static_loads {
 enum Column { Bearing, Station, LoadX, LoadY, MomentX, MomentY, DeflectionX, DeflectionY };
