@@ -178,8 +178,10 @@ void LateralSystem::assemble(const WhirlPoint& at, LateralWorkspace& ws) const {
       std::ostringstream os;
       os << sup.origin << ": bearing '" << sup.name
          << "' is anisotropic at " << radPerSecToRpm(at.spin) << " rpm, " << radPerSecToHz(at.nu)
-         << " Hz (Kxx != Kyy or Kxy != -Kyx); the whirl-decoupled analysis needs isotropic "
-            "bearings";
+         << " Hz (Kxx != Kyy or Kxy != -Kyx); this whirl-decoupled analysis needs isotropic "
+            "bearings (natural_frequencies and critical_speeds solve the coupled problem; for a "
+            "Campbell diagram on anisotropic bearings run damped_modes over the speeds with "
+            "damped_search.method = state_space: its damped_campbell figure)";
       throw InputError(os.str());
     }
     const int node = point_node_[std::size_t(station_point_[std::size_t(sup.station)])];
