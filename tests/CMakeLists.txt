@@ -21,7 +21,8 @@ whirl_add_test(test_kernel
   unit/test_band_matrix.cpp
   unit/test_spline.cpp
   unit/test_csv_reader.cpp
-  unit/test_model_reader.cpp)
+  unit/test_model_reader.cpp
+  unit/test_toml_guard.cpp)
 
 whirl_add_test(test_numerics
   plugins/test_euler_beam.cpp

@@ -125,7 +125,7 @@ NearestEigenvalues nearestEigenvalues(const Quadratic& q, Complex sigma, int nev
     const Eigen::Index ncv = std::min<Eigen::Index>(n2, std::max<Eigen::Index>((2 + attempt) * nev + 1, 20));
     ArnoldiSolver eigs(op, nev, ncv);
     eigs.init();
-    eigs.compute(Spectra::SortRule::LargestMagn, 1000 * (attempt + 1), 1e-8);
+    eigs.compute(Spectra::SortRule::LargestMagn, 1000 * (attempt + 1), 1e-11);
     out.converged = eigs.info() == Spectra::CompInfo::Successful;
     const Eigen::VectorXcd theta = eigs.eigenvalues();
     const Eigen::MatrixXcd z = eigs.eigenvectors();

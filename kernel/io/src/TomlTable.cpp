@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "TomlGuard.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/core/NumberText.hpp"
 
@@ -217,6 +218,7 @@ std::string joinList(const std::vector<std::string>& items) {
 }
 
 toml::table parseToml(const std::string& text, const std::string& name) {
+  guardTomlText(text, name);  // toml++ 3.3.0 defects (TomlGuard.hpp)
   try {
     return toml::parse(text, name);
   } catch (const toml::parse_error& e) {

@@ -1,0 +1,139 @@
+#include "TomlGuard.hpp"
+
+#include <cstdint>
+
+#include "whirl/core/Error.hpp"
+
+namespace whirl::io {
+
+namespace {
+
+/// Length of the well-formed UTF-8 sequence at text[i] (1..4), or 0 if it is malformed.
+std::size_t utf8Length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return k < text.size() ? std::uint8_t(text[k]) : std::uint8_t(0); };
+  const std::uint8_t b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  const auto cont = [&](std::size_t k) { return (byte(k) & 0xC0) == 0x80; };
+  if (b0 >= 0xC2 && b0 <= 0xDF) return cont(i + 1) ? 2 : 0;
+  if (b0 >= 0xE0 && b0 <= 0xEF) {
+    const std::uint8_t b1 = byte(i + 1);
+    if (b0 == 0xE0 && b1 < 0xA0) return 0;   // overlong
+    if (b0 == 0xED && b1 >= 0xA0) return 0;  // UTF-16 surrogate
+    return cont(i + 1) && cont(i + 2) ? 3 : 0;
+  }
+  if (b0 >= 0xF0 && b0 <= 0xF4) {
+    const std::uint8_t b1 = byte(i + 1);
+    if (b0 == 0xF0 && b1 < 0x90) return 0;  // overlong
+    if (b0 == 0xF4 && b1 >= 0x90) return 0;  // above U+10FFFF
+    return cont(i + 1) && cont(i + 2) && cont(i + 3) ? 4 : 0;
+  }
+  return 0;
+}
+
+class Guard {
+ public:
+  Guard(const std::string& text, const std::string& name) : t_(text), name_(name) {}
+
+  void run() {
+    while (i_ < t_.size()) {
+      const char c = t_[i_];
+      if (std::uint8_t(c) >= 0x80) fail("a non-ASCII character outside a string or comment");
+      if (c == '#') {
+        comment();
+      } else if (c == '"') {
+        if (t_.compare(i_, 3, "\"\"\"") == 0) multiLine('"');
+        else singleLine('"');
+      } else if (c == '\'') {
+        if (t_.compare(i_, 3, "'''") == 0) multiLine('\'');
+        else singleLine('\'');
+      } else if (c == '\n') {
+        newline();
+      } else {
+        if (c == '[' && line_start_ && depth_ == 0 && t_.compare(i_, 3, "[[[") == 0)
+          fail("a table header opens with '[[[' (valid: [table] or [[array-of-tables]])");
+        if (c == '[' || c == '{') ++depth_;
+        if ((c == ']' || c == '}') && depth_ > 0) --depth_;
+        if (c != ' ' && c != '\t' && c != '\r') line_start_ = false;
+        ++i_;
+      }
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(name_ + ":" + std::to_string(line_) + ": " + what);
+  }
+  void newline() {
+    ++line_;
+    ++i_;
+    line_start_ = true;
+  }
+  /// Advances over one character of string or comment content, checking its UTF-8.
+  void content() {
+    if (t_[i_] == '\n') {
+      newline();
+      return;
+    }
+    const std::size_t n = utf8Length(t_, i_);
+    if (n == 0) fail("malformed UTF-8 (byte 0x" + hex(std::uint8_t(t_[i_])) + ")");
+    i_ += n;
+  }
+  static std::string hex(std::uint8_t b) {
+    const char* d = "0123456789ABCDEF";
+    return {d[b >> 4], d[b & 15]};
+  }
+  void comment() {
+    while (i_ < t_.size() && t_[i_] != '\n') content();
+  }
+  void singleLine(char quote) {
+    ++i_;
+    while (i_ < t_.size() && t_[i_] != quote && t_[i_] != '\n') {
+      if (quote == '"' && t_[i_] == '\\' && i_ + 1 < t_.size() && t_[i_ + 1] != '\n') i_ += 1;  // escaped char
+      content();
+    }
+    if (i_ < t_.size() && t_[i_] == quote) ++i_;  // an unterminated string is toml++'s error to report
+    line_start_ = false;
+  }
+  void multiLine(char quote) {
+    const std::string close(3, quote);
+    i_ += 3;
+    while (i_ < t_.size() && t_.compare(i_, 3, close) != 0) {
+      if (quote == '"' && t_[i_] == '\\') {
+        // a line-ending backslash: toml++ skips the whitespace that follows, testing each
+        // character, so the first one after it must be ASCII
+        std::size_t k = i_ + 1;
+        while (k < t_.size() && (t_[k] == ' ' || t_[k] == '\t' || t_[k] == '\r')) ++k;
+        if (k < t_.size() && t_[k] == '\n') {
+          while (k < t_.size() && (t_[k] == ' ' || t_[k] == '\t' || t_[k] == '\r' || t_[k] == '\n')) {
+            if (t_[k] == '\n') ++line_;
+            ++k;
+          }
+          if (k < t_.size() && std::uint8_t(t_[k]) >= 0x80)
+            fail("a non-ASCII character right after a line-ending backslash in a multi-line string "
+                 "(toml++ 3.3.0 cannot read it; start the line with an ASCII character)");
+          i_ = k;
+          continue;
+        }
+        if (i_ + 1 < t_.size() && t_[i_ + 1] != '\n') ++i_;  // escaped char
+      }
+      content();
+    }
+    i_ = std::min(t_.size(), i_ + 3);
+    // up to two more quotes may close the string ("""a"""")
+    while (i_ < t_.size() && t_[i_] == quote) ++i_;
+    line_start_ = false;
+  }
+
+  const std::string& t_;
+  const std::string& name_;
+  std::size_t i_ = 0;
+  long line_ = 1;
+  int depth_ = 0;  // open [ and { of values (an array or inline table may span lines)
+  bool line_start_ = true;
+};
+
+}  // namespace
+
+void guardTomlText(const std::string& text, const std::string& name) { Guard(text, name).run(); }
+
+}  // namespace whirl::io

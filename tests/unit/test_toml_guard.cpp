@@ -1,0 +1,84 @@
+// Issue 17 item 7: the toml++ 3.3.0 defects reachable from input are refused before toml++ sees
+// the text (kernel/io/src/TomlGuard.cpp), with one error naming the file and line; valid files
+// with non-ASCII text in strings and comments still read. These run under UBSan in the
+// sanitizer pass: without the guard, the first three reach undefined behaviour in toml++.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "whirl/core/Error.hpp"
+#include "whirl/io/ModelReader.hpp"
+
+using namespace whirl;
+
+namespace {
+
+/// The InputError message readModelText gives for `text` ("" if it reads).
+std::string errorOf(const std::string& text) {
+  try {
+    readModelText(text, "guard.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kModel = R"([model]
+name = "shaft"
+units = "si"
+[[material]]
+density = 7850.0
+elastic_modulus = 2.1e11
+shear_modulus = 8.1e10
+[[segment]]
+length = 1.0
+outer_diameter = 0.05
+count = 2
+)";
+
+}  // namespace
+
+TEST(TomlGuard, RefusesATableHeaderWithThreeBrackets) {
+  const std::string e = errorOf(kModel + "[[[1]]]\n");
+  EXPECT_NE(e.find("guard.toml:12: a table header opens with '[[['"), std::string::npos) << e;
+}
+
+TEST(TomlGuard, RefusesANonAsciiCharacterAfterAValue) {
+  const std::string e = errorOf("a = 1\xc3\xa9\n");  // a = 1é
+  EXPECT_NE(e.find("guard.toml:1: a non-ASCII character outside a string or comment"), std::string::npos) << e;
+  const std::string top = errorOf("\n\xcc\xaa");  // upstream issue 295's input, on line 2
+  EXPECT_NE(top.find("guard.toml:2: a non-ASCII character outside"), std::string::npos) << top;
+}
+
+TEST(TomlGuard, RefusesNonAsciiAfterALineEndingBackslash) {
+  // upstream issue 190: s = """\<newline>§"""
+  const std::string e = errorOf("s = \"\"\"\\\n\xc2\xa7\"\"\"\n");
+  EXPECT_NE(e.find("guard.toml:2: a non-ASCII character right after a line-ending backslash"), std::string::npos) << e;
+}
+
+TEST(TomlGuard, RefusesMalformedUtf8InStringsAndComments) {
+  for (const std::string& bad : {std::string("name = \"\xff\"\n"), std::string("# \xc0\xaf overlong\n"),
+                                 std::string("name = '\xed\xa0\x80'\n"), std::string("name = \"\xe2\x82\"\n")}) {
+    const std::string e = errorOf(bad);
+    EXPECT_NE(e.find("guard.toml:1: malformed UTF-8"), std::string::npos) << e;
+  }
+}
+
+TEST(TomlGuard, ValidNonAsciiTextAndNestedArraysStillRead) {
+  // non-ASCII in comments and in every kind of string; an array of arrays that starts lines
+  // with '[[' inside a value (not a header)
+  const std::string text = "# Läufer für die Prüfung: 30 µm\n" + kModel +
+                           "[[disk]]\nname = \"Scheibe \xc2\xa7 1\"  # ü\nstation = 2\nmass = 5.0\n"
+                           "[[bearing]]\nname = '''Lager\nlinks é'''\nstation = 1\nmodel = \"linear\"\nk = 1e7\n"
+                           "[[bearing]]\nname = \"\"\"rechts \\\n  ok é\"\"\"\nstation = 3\nmodel = \"linear\"\nk = 1e7\n";
+  RotorModel m;
+  ASSERT_NO_THROW(m = readModelText(text, "guard.toml"));
+  ASSERT_EQ(m.bodies.size(), 1u);
+  EXPECT_EQ(m.bodies[0].name, "Scheibe \xc2\xa7 1");
+  ASSERT_EQ(m.bearings.size(), 2u);
+  EXPECT_EQ(m.bearings[1].name, "rechts ok \xc3\xa9");
+  // a nested array value spanning lines is not a header
+  const std::string e = errorOf(kModel + "[model2]\nx = [\n[[1]],\n]\n");
+  EXPECT_EQ(e.find("[[["), std::string::npos) << e;
+  EXPECT_EQ(e.find("non-ASCII"), std::string::npos) << e;
+}
