@@ -182,6 +182,9 @@ Quadratic FeRotor::finish(Triplets& k, Triplets& c, Triplets& m, int n) const {
   for (const SparseC* a : {&q.K, &q.C, &q.M})
     for (int col = 0; col < a->outerSize(); ++col)
       for (SparseC::InnerIterator it(*a, col); it; ++it) q.band = std::max(q.band, std::abs(int(it.row()) - col));
+  q.norm_K = q.K.norm();
+  q.norm_C = q.C.norm();
+  q.norm_M = q.M.norm();
   return q;
 }
 

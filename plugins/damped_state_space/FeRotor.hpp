@@ -32,6 +32,8 @@ struct Quadratic {
   SparseC K, C, M;
   Eigen::VectorXd scale;
   int band = 0;  ///< half-bandwidth (|i - j| <= band for every entry)
+  /// Frobenius norms of K, C, M (set by FeRotor with the matrices; the backward error's scale)
+  double norm_K = 0.0, norm_C = 0.0, norm_M = 0.0;
   Eigen::Index size() const { return K.rows(); }
 };
 

@@ -174,7 +174,7 @@ double scaledBackwardError(const Quadratic& q, const Eigenpair& e) {
   const Complex s = e.s;
   const Eigen::VectorXcd r = q.K * x + s * (q.C * x) + (s * s) * (q.M * x);
   const double a = std::abs(s);
-  const double norm = (q.K.norm() + a * q.C.norm() + a * a * q.M.norm()) * x.norm();
+  const double norm = (q.norm_K + a * q.norm_C + a * a * q.norm_M) * x.norm();
   return norm > 0.0 ? r.norm() / norm : INFINITY;
 }
 
