@@ -21,6 +21,7 @@ whirl_add_test(test_kernel
   unit/test_band_matrix.cpp
   unit/test_spline.cpp
   unit/test_csv_reader.cpp
+  unit/test_files.cpp
   unit/test_model_reader.cpp)
 
 whirl_add_test(test_numerics

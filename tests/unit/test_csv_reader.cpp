@@ -91,8 +91,9 @@ TEST(CsvReader, NumbersAreWholeCellsWithoutOverflow) {
 
 TEST(CsvReader, MissingFileNamesTheFileAndWhatItIs) {
   EXPECT_EQ(message([] { CsvReader::open("/nonexistent/h.csv", "time-history file"); }),
-            "/nonexistent/h.csv: cannot open time-history file");
-  EXPECT_EQ(message([] { CsvTable::read("/nonexistent/t.csv"); }), "/nonexistent/t.csv: cannot open table file");
+            "/nonexistent/h.csv: cannot open time-history file: No such file or directory");
+  EXPECT_EQ(message([] { CsvTable::read("/nonexistent/t.csv"); }),
+            "/nonexistent/t.csv: cannot open table file: No such file or directory");
 }
 
 TEST(CsvTable, HeaderUnitsAndValues) {

@@ -3,9 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
-#include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 #include "whirl/core/NumberText.hpp"
 
 namespace whirl {
@@ -78,13 +77,6 @@ void appendMap(std::string& os, const std::map<std::string, std::string>& m, con
   os += m.empty() ? "}" : "\n" + indent + "}";
 }
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream os(path, std::ios::binary);
-  if (!os) throw InputError(path + ": cannot write");
-  os.write(text.data(), std::streamsize(text.size()));
-  if (!os) throw InputError(path + ": cannot write (" + std::to_string(text.size()) + " bytes)");
-}
-
 }  // namespace
 
 std::string columnHeader(const Column& c) { return c.unit.empty() ? c.name : c.name + " [" + c.unit + "]"; }
@@ -137,7 +129,7 @@ void writeCsv(const Table& t, const std::string& path) {
     }
     os += "\n";
   }
-  writeFile(path, os);
+  writeFileAtomically(path, os);
 }
 
 void writeJson(const Results& r, const std::string& path) {
@@ -171,12 +163,12 @@ void writeJson(const Results& r, const std::string& path) {
     os += tab.rows.empty() ? "]\n    }" : "\n      ]\n    }";
   }
   os += first ? "}\n}\n" : "\n  }\n}\n";
-  writeFile(path, os);
+  writeFileAtomically(path, os);
 }
 
 std::vector<std::string> writeResults(const Results& r, const std::string& dir) {
   namespace fs = std::filesystem;
-  fs::create_directories(dir);
+  createFolder(dir);
   std::vector<std::string> files, csv_only;
   for (const auto& t : r.tables) {
     writeCsv(t, (fs::path(dir) / (t.name + ".csv")).string());

@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 #include "whirl/core/NumberText.hpp"
 
 namespace whirl::io {
@@ -225,11 +224,7 @@ toml::table parseToml(const std::string& text, const std::string& name) {
 }
 
 toml::table readTomlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open model file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseToml(ss.str(), path);
+  return parseToml(readInputFile(path, "model file"), path);
 }
 
 void checkTopLevel(const toml::table& root, const std::string& file, const std::vector<std::string>& valid) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 
 namespace whirl::report {
 
@@ -41,8 +42,7 @@ std::string plain(const std::string& s) {
 }
 
 void writeData(const Figure& f, const std::string& path) {
-  std::ofstream os(path);
-  if (!os) throw InputError(path + ": cannot write");
+  std::ostringstream os;
   os.precision(17);
   for (std::size_t s = 0; s < f.series.size(); ++s) {
     const Series& se = f.series[s];
@@ -64,6 +64,7 @@ void writeData(const Figure& f, const std::string& path) {
     }
     os << "\n\n";
   }
+  writeFileAtomically(path, os.str());
 }
 
 /// The gnuplot functions of the tick blocks (tickBlock).
@@ -229,15 +230,11 @@ std::string gnuplotScript(const Figure& f, const std::string& data_file, const G
 
 std::vector<std::string> renderFigure(const Figure& f, const std::string& dir, const GnuplotOptions& o) {
   const std::string exe = findGnuplot(o);
-  fs::create_directories(dir);
+  createFolder(dir);
   const fs::path base = fs::path(dir) / f.name;
   for (const std::string ext : {".svg", ".png", ".pdf"}) fs::remove(base.string() + ext);  // no stale images
   writeData(f, base.string() + ".dat");
-  {
-    std::ofstream gp(base.string() + ".gp");
-    if (!gp) throw InputError(base.string() + ".gp: cannot write");
-    gp << gnuplotScript(f, f.name + ".dat", o);
-  }
+  writeFileAtomically(base.string() + ".gp", gnuplotScript(f, f.name + ".dat", o));
   const std::string log = base.string() + ".log";
   const std::string cmd = "cd " + shellQuoted(dir) + " && " + shellQuoted(exe) + " " + shellQuoted(f.name + ".gp") +
                           " > " + shellQuoted(f.name + ".log") + " 2>&1";

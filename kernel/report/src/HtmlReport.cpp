@@ -12,6 +12,7 @@
 #include "whirl/report/ResultsReader.hpp"
 #include "whirl/report/RotorDrawing.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 #include "whirl/analysis/FigureTools.hpp"
 #include "whirl/isolator/IsolatedMassSystem.hpp"
 
@@ -167,9 +168,7 @@ void writeHtmlReport(const Results& r, const FigureRun& figures, const std::stri
   for (const auto& t : r.tables) resultTable(o, t);
   o << "</section>\n</body></html>\n";
 
-  std::ofstream file(path);
-  if (!file) throw InputError(path + ": cannot write the report");
-  file << o.str();
+  writeFileAtomically(path, o.str());
 }
 
 }  // namespace whirl::report

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 
 namespace whirl {
 
@@ -135,8 +136,7 @@ LevelOnePoint LevelOne::evaluate(double spin, double nu) const {
 }
 
 void LevelOne::saveCache(const std::string& path) const {
-  std::ofstream os(path);
-  if (!os) throw InputError(path + ": cannot write the Level-I cache file");
+  std::ostringstream os;
   const std::size_t n = dofs_.size();
   os << "whirl-level1 1 " << identity_ << " " << n << " " << cache_.size() << "\n" << std::setprecision(17);
   for (const auto& [key, c] : cache_) {
@@ -149,6 +149,7 @@ void LevelOne::saveCache(const std::string& path) const {
     }
     os << "\n";
   }
+  writeFileAtomically(path, os.str());
 }
 
 bool LevelOne::loadCache(const std::string& path) {

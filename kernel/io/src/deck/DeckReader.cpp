@@ -2,10 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "DeckReaderImpl.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 
 namespace whirl::deck {
 
@@ -305,20 +305,18 @@ FrequencyGroupCard Reader::frequencyGroup(int j, const SpeedGroup& sg, const std
 Deck readDeckText(const std::string& text, const std::string& file) { return detail::Reader(text, file).run(); }
 
 Deck readDeckFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open deck file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return readDeckText(ss.str(), path);
+  return readDeckText(readInputFile(path, "deck file"), path);
 }
 
 bool looksLikeDeck(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".deck") return true;
   if (ext == ".toml") return false;
+  if (!isRegularFile(path)) return false;  // a directory, /dev/zero, ...: the model reader says what it is
   std::ifstream in(path);
-  std::string first;
-  if (!in || !std::getline(in, first)) return false;
+  std::string first;  // the first line, if it is short: Card 1 is at most 10 columns
+  for (char c; first.size() <= 80 && in.get(c) && c != '\n';) first += c;
+  if (first.empty()) return false;
   if (!first.empty() && first.back() == '\r') first.pop_back();
   if (first.size() > 10 || first.find_first_not_of(' ') == std::string::npos) return false;
   for (char c : first)

@@ -3,10 +3,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 
 namespace whirl {
 
@@ -25,11 +24,7 @@ std::string trim(const std::string& s) {
 // CsvReader
 
 CsvReader CsvReader::open(const std::string& path, const std::string& what, const CsvFormat& format) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open " + what);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return CsvReader(ss.str(), path, format);
+  return CsvReader(readInputFile(path, what), path, format);
 }
 
 CsvReader::CsvReader(std::string text, std::string name, const CsvFormat& format)

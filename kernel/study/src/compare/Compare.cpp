@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -14,6 +13,7 @@
 #include "whirl/study/compare/Comparison.hpp"
 #include "whirl/study/compare/MarkdownTable.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 
 namespace whirl::compare {
 
@@ -80,13 +80,18 @@ std::vector<std::string> unfollowedEntries(const Registry& registry, const std::
   return out;
 }
 
-/// InputError unless every --reference pair is section.key=value and at most one of
-/// --reference and --exact is given.
+/// InputError unless every --reference pair is section.key=value, at most one of
+/// --reference and --exact is given and no --set names a varied key.
 void checkReferenceOptions(const CompareOptions& o) {
   for (const auto& r : o.reference)
     if (r.find('=') == std::string::npos) throw InputError("--reference '" + r + "': expected section.key=value");
   if (!o.exact_file.empty() && !o.reference.empty())
     throw InputError("whirl compare: give either --reference or --exact, not both");
+  for (const auto& a : o.axes)
+    for (const auto& s : o.run.overrides)
+      if (s.substr(0, s.find('=')) == a.key)
+        throw InputError("--vary " + a.key + " and --set " + s + " name the same key; a varied key takes its values "
+                         "from --vary only");
 }
 
 /// The reference: the exact-values file, the combination --reference names, or else the
@@ -134,8 +139,9 @@ std::vector<RunOutcome> runAll(const Registry& registry, const CompareOptions& o
   ProgressTask task(progress, "compare: " + std::to_string(combos.size()) + " combinations", combos.size());
   for (std::size_t c = 0; c < combos.size(); ++c) {
     const StudyOptions r = optionsFor(o, combos[c], c);
-    fs::create_directories(r.output_dir);
-    std::ofstream report((fs::path(r.output_dir) / "report.txt").string());
+    createFolder(r.output_dir);
+    const std::string report_file = (fs::path(r.output_dir) / "report.txt").string();
+    std::ostringstream report;  // written whole once the run ends, also when it fails
     try {
       const Results rec = runToFolder(registry, r, report);
       runs[c].values = resultValues(rec);
@@ -144,7 +150,11 @@ std::vector<RunOutcome> runAll(const Registry& registry, const CompareOptions& o
       runs[c].warnings = rec.warnings;
     } catch (const NumericalError& e) {
       runs[c].failure = e.what();
+    } catch (...) {
+      writeFileAtomically(report_file, report.str());
+      throw;
     }
+    writeFileAtomically(report_file, report.str());
     task.step();
   }
   return runs;
@@ -225,7 +235,7 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
 
   ComparisonTables tables = compareRuns(o.axes, combos, runs, reference);
   if (!o.only.empty()) keepOnly(tables.comparison.rows, o.only);
-  fs::create_directories(o.output_dir);
+  createFolder(o.output_dir);
   const fs::path dir(o.output_dir);
   writeCsv(tables.comparison, (dir / "compare.csv").string());
   writeCsv(tables.combinations, (dir / "combinations.csv").string());
@@ -234,7 +244,7 @@ int runComparison(const Registry& registry, const CompareOptions& o, std::ostrea
 
   const std::string md = compareMarkdown(o, reference, tables, not_compared, followedAnalyses(registry, kind),
                                           record.warnings);
-  std::ofstream((dir / "compare.md").string()) << md;
+  writeFileAtomically((dir / "compare.md").string(), md);
   out << "\n" << md << "\nResults written to " << o.output_dir
       << "/ (compare.md, compare.csv, combinations.csv, compare.json; every run in runs/NN/)\n";
   return 0;

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 #include "whirl/study/compare/CompareTables.hpp"
 
 namespace whirl {
@@ -255,8 +256,7 @@ Table combinationsTable(const std::vector<std::string>& keys, const std::vector<
 }  // namespace
 
 std::map<std::string, double> readExactValues(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--exact " + path + ": cannot open the exact-values file");
+  std::istringstream in(readInputFile(path, "the exact-values file (--exact)"));
   std::map<std::string, double> out;
   std::string line;
   std::size_t id_col = 0, value_col = 1;  // a two-column file, or compare.csv by its header

@@ -21,11 +21,14 @@ WHIRL_API void printTable(const Table& t, std::ostream& out);
 /// The report entries of `r` in order (tables printed, lines written with a newline).
 WHIRL_API void printReport(const Results& r, std::ostream& out);
 
+/// Write one table as CSV, or the results as JSON, to `path` (writeFileAtomically(): Error
+/// naming the file and the reason if it cannot be written).
 WHIRL_API void writeCsv(const Table& t, const std::string& path);
 WHIRL_API void writeJson(const Results& r, const std::string& path);
 
 /// Writes every table as DIR/NAME.csv and DIR/results.json (creating DIR); returns the file
-/// names written, CSV-only tables last, results.json at the end.
+/// names written, CSV-only tables last, results.json at the end. Error at the first file (or
+/// the folder) that cannot be written.
 WHIRL_API std::vector<std::string> writeResults(const Results& r, const std::string& dir);
 
 }  // namespace whirl
