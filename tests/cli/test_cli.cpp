@@ -315,7 +315,7 @@ TEST(BrokenStudy, TypoEmptyWindowAndTooFewPoints) {
   EXPECT_NE(r.err.find("unknown search 'secant'; valid: newton, spline"), std::string::npos) << r.err;
   r = runCli(base + " -c " + writeFile("good_study.ini", kGoodStudy).string() + " --set natural_frequencies.f_max_hz=abc");
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("--set natural_frequencies.f_max_hz: parameter 'f_max_hz' = 'abc' is not a finite real number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--set natural_frequencies.f_max_hz=abc: parameter 'f_max_hz' = 'abc' is not a finite real number"), std::string::npos) << r.err;
 }
 
 TEST(Cli, RepeatedWarningsArePrintedOncePerKindAndKeptInFull) {

@@ -189,7 +189,7 @@ TEST(StudyKeys, TyposInSectionsThatRunOrOfNoAnalysisStayErrors) {
   // a value typed for this run must be read, even in the section of an analysis not run
   // (whirl compare --vary critical_speeds.points=10,20 would otherwise compare nothing)
   e = errorOf(jeffcott, "", {"analysis.run=natural_frequencies", "critical_speeds.points=5"});
-  EXPECT_NE(e.find("--set critical_speeds.points: unknown study key 'critical_speeds.points'; no analysis or plugin "
+  EXPECT_NE(e.find("--set critical_speeds.points=5: unknown study key 'critical_speeds.points'; no analysis or plugin "
                    "of this run reads [critical_speeds]"), std::string::npos) << e;
   e = errorOf(jeffcott, "", {"analysis.run=natural_frequencies", "analysis.unitz=si"});
   EXPECT_NE(e.find("unknown study key 'analysis.unitz'"), std::string::npos) << e;

@@ -144,7 +144,7 @@ TEST(TorsionCli, BadStudyInputGivesOneClearError) {
   EXPECT_NE(r.err.find("[torsional_frequencies]: empty window"), std::string::npos) << r.err;
   r = runWhirl("run " + kModel + " --set holzer_listing.points=1 -o " + out.string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("holzer_listing.points: parameter 'points' = '1' is out of range"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--set holzer_listing.points=1: parameter 'points' = '1' is out of range"), std::string::npos) << r.err;
   r = runWhirl("run " + kModel + " --set torsional_response.fmax_hz=3 -o " + out.string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("unknown study key 'torsional_response.fmax_hz'"), std::string::npos) << r.err;

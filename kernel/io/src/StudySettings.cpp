@@ -5,72 +5,68 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
-#include <boost/program_options.hpp>
-
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 
 namespace whirl {
 
-namespace po = boost::program_options;
-
 namespace {
 
+/// Blanks (and a CR of a CRLF line) trimmed from both ends, as Boost.Program_options trims
+/// the names and values of a config file (the syntax study files had before).
 std::string trimmed(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r");
+  const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) return "";
-  return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+  return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
 }
 
-/// The line (1-based) of the `nth` (1-based) line of an INI file that assigns `key`
-/// ("section.name"); 0 if not found.
-int iniLine(const std::string& path, const std::string& key, int nth) {
-  std::ifstream in(path);
-  std::string line, section;
-  for (int number = 1; std::getline(in, line); ++number) {
+/// One `key = value` line of an INI file.
+struct IniLine {
+  std::string key, value;  ///< key with its "section." prefix
+  int line = 0;
+};
+
+/// The assignments of INI text in order: `[section]` prefixes the keys after it with
+/// "section.", `#` starts a comment anywhere in a line, blank lines are skipped; any other
+/// line is an error at its line.
+std::vector<IniLine> parseIni(const std::string& text, const std::string& path) {
+  std::vector<IniLine> out;
+  std::string prefix;
+  std::size_t at = 0;
+  for (int number = 1; at <= text.size(); ++number) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
+    at = end + 1;
     const std::string t = trimmed(line.substr(0, line.find('#')));
-    if (!t.empty() && t.front() == '[') {
-      section = trimmed(t.substr(1, t.find(']') - 1));
-      continue;
+    if (t.empty()) continue;
+    if (t.front() == '[' && t.back() == ']') {
+      prefix = t.substr(1, t.size() - 2);
+      if (prefix.empty() || prefix.back() != '.') prefix += '.';
+    } else if (const auto eq = t.find('='); eq != std::string::npos) {
+      out.push_back({prefix + trimmed(t.substr(0, eq)), trimmed(t.substr(eq + 1)), number});
+    } else {
+      throw InputError(path + ":" + std::to_string(number) + ": '" + t +
+                       "' is neither a [section] line nor a key = value line");
     }
-    const auto eq = t.find('=');
-    if (eq == std::string::npos) continue;
-    const std::string name = trimmed(t.substr(0, eq));
-    if ((section.empty() ? name : section + "." + name) == key && --nth == 0) return number;
   }
-  return 0;
-}
-
-/// "path:line" of the `nth` assignment of `key`, or "path" if the line cannot be found.
-std::string iniWhere(const std::string& path, const std::string& key, int nth) {
-  const int line = iniLine(path, key, nth);
-  return line > 0 ? path + ":" + std::to_string(line) : path;
+  return out;
 }
 
 }  // namespace
 
 void StudySettings::loadIni(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open study file");
-  po::options_description none;
-  po::parsed_options parsed(&none);
-  try {
-    parsed = po::parse_config_file(in, none, /*allow_unregistered=*/true);
-  } catch (const po::error& e) {
-    throw InputError(path + ": " + e.what());
-  }
-  std::map<std::string, std::string> given;  // key -> its value in this file
-  for (const auto& opt : parsed.options) {
-    const std::string value = opt.value.empty() ? "" : opt.value.front();
-    const auto [first, fresh] = given.emplace(opt.string_key, value);
+  const std::vector<IniLine> lines = parseIni(readInputFile(path, "study file"), path);
+  std::map<std::string, const IniLine*> given;  // key -> where it is in this file
+  for (const auto& l : lines) {
+    const std::string where = path + ":" + std::to_string(l.line);
+    const auto [first, fresh] = given.emplace(l.key, &l);
     if (!fresh)
-      throw InputError(iniWhere(path, opt.string_key, 2) + ": key '" + opt.string_key + "' = '" + value +
-                       "' is given twice in the file (first = '" + first->second + "' at " +
-                       iniWhere(path, opt.string_key, 1) + "); give each key once (a --set overrides the file)");
-    if (opt.value.empty()) continue;
-    set(opt.string_key, value, path + ": key '" + opt.string_key + "'", std::filesystem::path(path).parent_path().string());
+      throw InputError(where + ": key '" + l.key + "' = '" + l.value + "' is given twice in the file (first = '" +
+                       first->second->value + "' at " + path + ":" + std::to_string(first->second->line) +
+                       "); give each key once (a --set overrides the file)");
+    set(l.key, l.value, where + ": key '" + l.key + "'", std::filesystem::path(path).parent_path().string(), where);
   }
 }
 
@@ -78,16 +74,22 @@ void StudySettings::applyOverride(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError("--set '" + assignment + "': expected section.key=value");
   const std::string key = assignment.substr(0, eq);
-  set(key, assignment.substr(eq + 1), "--set " + key);
+  const std::string shown = "--set " + assignment;
+  set(key, assignment.substr(eq + 1), shown, "", shown);
   values_[key].command_line = true;
 }
 
 void StudySettings::set(const std::string& key, const std::string& value, const std::string& origin,
-                        const std::string& base_dir) {
+                        const std::string& base_dir, const std::string& where) {
   // values carry no blanks at their ends (an INI file's are trimmed; --set may have them)
   const auto first = value.find_first_not_of(" \t");
   const auto last = value.find_last_not_of(" \t");
-  values_[key] = Entry{first == std::string::npos ? "" : value.substr(first, last - first + 1), origin, base_dir, false};
+  // the place alone: "file:line" of an origin "file:line: key 'k'", or the whole origin
+  const std::string place = !where.empty() ? where : origin.substr(0, origin.find(": key '"));
+  const auto before = values_.find(key);
+  if (before != values_.end())
+    overridden_.push_back(place + " overrides " + key + " = '" + before->second.value + "' of " + before->second.where);
+  values_[key] = Entry{first == std::string::npos ? "" : value.substr(first, last - first + 1), origin, base_dir, place, false};
 }
 
 std::optional<RawParam> StudySettings::raw(const std::string& key) const {

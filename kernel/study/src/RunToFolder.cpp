@@ -4,8 +4,11 @@
 
 namespace whirl {
 
-Results runToFolder(const Registry& registry, const StudyOptions& options, std::ostream& report, Progress& progress) {
+Results runToFolder(const Registry& registry, const StudyOptions& options, std::ostream& report, Progress& progress,
+                    std::ostream* notes) {
   Study study(registry, options);
+  if (notes)
+    for (const auto& o : study.overrides()) *notes << "whirl: note: " << o << "\n";
   printReport(study.header(), report);
   Results all = study.run(progress, [&report](const Results& part) { printReport(part, report); });
   const auto files = writeResults(all, options.output_dir);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <new>
 #include <set>
 
 #include "StudySystems.hpp"
@@ -131,22 +132,24 @@ void Study::plan(const Registry& registry, const StudyOptions& opt) {
   const std::string study = studyFile(opt);
   if (!study.empty()) s.loadIni(study);
   for (const auto& o : opt.overrides) s.applyOverride(o);
+  overrides_ = s.overrides();
 
   // the analyses of analysis.run
   const std::vector<std::string> valid = analysesFor(registry, kind_);
   entries_ = s.words("analysis.run", {kind_ == "rotor" ? "natural_frequencies" : "modes"});
+  const std::string run_at = s.has("analysis.run") ? s.raw("analysis.run")->origin : "study: key 'analysis.run'";
   std::set<std::string> seen, running;
   std::vector<std::string> reads;  // shared sections the running analyses read
   for (const auto& entry : entries_) {
     const auto [name, label] = splitInstance(entry);
     if (entry.find('@') != std::string::npos && !validInstanceLabel(label))
-      throw InputError("study: analysis.run entry '" + entry +
+      throw InputError(run_at + ": entry '" + entry +
                        "': an instance label after '@' is one or more letters, digits, '_' or '-'");
     if (!seen.insert(entry).second)
-      throw InputError("study: analysis.run lists '" + entry + "' twice; run an analysis again as separate "
+      throw InputError(run_at + ": lists '" + entry + "' twice; run an analysis again as separate "
                        "instances with their own sections, e.g. " + name + "@a, " + name + "@b");
     if (std::find(valid.begin(), valid.end(), name) == valid.end())
-      throw InputError("study: analysis.run entry '" + entry + "' is unknown for " +
+      throw InputError(run_at + ": entry '" + entry + "' is unknown for " +
                        (kind_ == "rotor" ? std::string("a rotor") : std::string("an isolated-mass")) + " model; valid: " +
                        list(valid) + " (each optionally as an instance NAME@LABEL; whirl analyses lists them)");
     const AnalysisInfo& info = registry.info<Analysis>(name);
@@ -179,7 +182,17 @@ Results Study::run(Progress& progress, const std::function<void(const Results& p
   std::set<std::string> given(all.warnings.begin(), all.warnings.end());
   const auto started = std::chrono::steady_clock::now();
   for (auto& p : analyses_) {
-    Results r = p.analysis->run(*system_, progress);
+    Results r;
+    try {
+      r = p.analysis->run(*system_, progress);
+    } catch (const Error&) {
+      throw;
+    } catch (const std::bad_alloc&) {
+      throw Error("analysis '" + p.entry + "': memory was exhausted (std::bad_alloc) while it ran; lower its "
+                  "number of points, windows or samples, or the model's size");
+    } catch (const std::exception& e) {
+      throw Error("analysis '" + p.entry + "': " + e.what());
+    }
     summarizeWarnings(r, given);
     if (!p.label.empty()) r.report.insert(r.report.begin(), ReportEntry{-1, "[instance " + p.label + "]"});
     if (done) done(r);

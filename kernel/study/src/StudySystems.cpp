@@ -35,6 +35,13 @@ std::string selected(const StudySettings& s, const std::string& name) {
   return s.text(name + "." + key.name, key.default_value.value_or(""));
 }
 
+/// Where the plugin of a selection section is chosen, for its messages: the origin of its key
+/// ("study.ini:4: key 'element.model'"), or "study [name]" for the default.
+std::string selectedAt(const StudySettings& s, const std::string& name) {
+  const auto raw = s.raw(name + "." + studySection(name).schema.specs().front().name);
+  return raw ? raw->origin : "study [" + name + "]";
+}
+
 }  // namespace
 
 void checkKeys(const ParamSchema& schema, const RawParams& raw, const std::string& sec) {
@@ -57,10 +64,10 @@ std::unique_ptr<AnalysisSystem> buildRotor(const Registry& registry, RotorModel 
                                            const std::string& units, const std::vector<std::string>& reads) {
   RotorSystemSettings rs;
   rs.output = outputUnits(units, model.units);
-  rs.element = {selected(s, "element"), s.section("element", {"model"}), "study [element]"};
-  rs.search = {selected(s, "search"), s.section("search", {"method"}), "study [search]"};
+  rs.element = {selected(s, "element"), s.section("element", {"model"}), selectedAt(s, "element")};
+  rs.search = {selected(s, "search"), s.section("search", {"method"}), selectedAt(s, "search")};
   if (contains(reads, "damped_search"))
-    rs.damped = {selected(s, "damped_search"), s.section("damped_search", {"method"}), "study [damped_search]"};
+    rs.damped = {selected(s, "damped_search"), s.section("damped_search", {"method"}), selectedAt(s, "damped_search")};
   if (contains(reads, "level1")) rs.level1_cache = section(s, "level1", model.units).text("cache");
   if (contains(reads, "level2")) {
     const ParamSet p = section(s, "level2", model.units);

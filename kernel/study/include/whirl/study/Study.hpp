@@ -44,11 +44,17 @@ class WHIRL_API Study {
   const std::string& kind() const { return kind_; }
   /// The analyses of analysis.run, as entered ("name" or "name@label").
   const std::vector<std::string>& entries() const { return entries_; }
+  /// Every setting that replaced an earlier value of the same key, in order (a study file's
+  /// key over the model's [study] table, a --set over either): "--set a.b=3 overrides a.b =
+  /// '2' of study.ini:7". Documented behaviour, reported by the caller.
+  const std::vector<std::string>& overrides() const { return overrides_; }
 
   /// Runs every analysis in order and returns the header followed by their results (tables of
   /// an instance NAME@LABEL are named TABLE@LABEL and titled "... [LABEL]"). `done(part)`
   /// (optional) is called after each analysis with its own results, so a caller can print as
   /// the run goes (the report names an instance on the line before its tables).
+  /// An exception of an analysis that is not a whirl::Error (std::bad_alloc, any other
+  /// std::exception) becomes an Error naming the analysis.
   Results run(Progress& progress = silentProgress(),
               const std::function<void(const Results& part)>& done = {});
 
@@ -59,6 +65,7 @@ class WHIRL_API Study {
   std::string kind_;
   std::unique_ptr<AnalysisSystem> system_;
   std::vector<std::string> entries_;
+  std::vector<std::string> overrides_;
   std::vector<Planned> analyses_;
   Results header_;
 };
