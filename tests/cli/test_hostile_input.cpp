@@ -126,6 +126,8 @@ std::vector<ModelCase> modelCases() {
       {"bearing_name_twice", variant("name = \"right\"", "name = \"left\""), {"hostile.toml:27:", "'bearing[2].name'", "= 'left' is already the name of bearing[1].name at hostile.toml:20"}},
       {"default_bearing_name_taken", variant("name = \"right\"", "name = \"B3\"") + "[[bearing]]\nstation = 2\nmodel = \"linear\"\n", {"'bearing[3].name'", "= 'B3'"}},
       {"constraint_twice", kBase + "[[constraint]]\nstation = 3\nfix = [\"deflection\"]\n", {"hostile.toml:41:", "'constraint[2].station'", "= 3 is already the station of constraint[1].station at hostile.toml:35", "with all its fixes"}},
+      {"disk_station_twice", kBase + "[[disk]]\nstation = 2\nweight = 5.0\n", {"hostile.toml:41:", "'disk[2].station'", "= 2 is already the station of disk[1].station at hostile.toml:16", "one [[disk]] per station"}},
+      {"torsional_spring_station_twice", kBase + "[[torsional_spring]]\nstation = 1\nk = 2e6\n", {"hostile.toml:41:", "'torsional_spring[2].station'", "= 1 is already the station of torsional_spring[1].station at hostile.toml:38", "one [[torsional_spring]] per station"}},
       {"constraint_fix_repeated", variant("fix = [\"twist\"]", "fix = [\"twist\", \"twist\"]"), {"hostile.toml:36:", "'constraint[1].fix'", "entry 'twist' is given twice"}},
   };
 }
@@ -238,10 +240,11 @@ std::vector<StudyCase> studyCases() {
   const std::string nf = "[analysis]\nrun = natural_frequencies\n[natural_frequencies]\n";
   const std::string cs = "[analysis]\nrun = critical_speeds\n[critical_speeds]\nrpm_min = 100\n";
   return {
-      {"f_max_hz_1e308", kShaft, nf + "f_max_hz = 1e308\n", {"study.ini", "'f_max_hz' = '1e308'", "valid: [0, 10000000] Hz"}},
-      {"f_max_hz_inf", kShaft, nf + "f_max_hz = inf\n", {"study.ini", "'f_max_hz' = 'inf'", "is not a finite real number"}},
-      {"rpm_max_2.1e9", kShaft, cs + "rpm_max = 2.1e9\n", {"study.ini", "'rpm_max' = '2.1e9'", "valid: [0, 10000000] rpm"}},
+      {"f_max_hz_1e308", kShaft, nf + "f_max_hz = 1e308\n", {"study.ini:4: key 'natural_frequencies.f_max_hz'", "'f_max_hz' = '1e308'", "valid: [0, 10000000] Hz"}},
+      {"f_max_hz_inf", kShaft, nf + "f_max_hz = inf\n", {"study.ini:4: key 'natural_frequencies.f_max_hz'", "'f_max_hz' = 'inf'", "is not a finite real number"}},
+      {"rpm_max_2.1e9", kShaft, cs + "rpm_max = 2.1e9\n", {"study.ini:5: key 'critical_speeds.rpm_max'", "'rpm_max' = '2.1e9'", "valid: [0, 10000000] rpm"}},
       {"frequency_group_1e308", kShaft, nf + "frequency_groups_hz = 1:1e308:10\n", {"frequency_groups_hz", "1e308", "valid: [0, 10000000] Hz"}},
+      {"ini_line_not_a_key", kShaft, nf + "f_max_hz 100\n", {"study.ini:4: 'f_max_hz 100' is neither a [section] line nor a key = value line"}},
       {"ini_key_twice", kShaft, nf + "f_max_hz = 100\nf_max_hz = 200\n", {"study.ini:5:", "'natural_frequencies.f_max_hz' = '200'", "given twice", "first = '100' at ", "study.ini:4)"}},
       {"pieces_per_segment", kWire, nf + "f_max_hz = 1000000\npoints = 2\nspacing = linear\n", {"segment 1", "more than 10000 element pieces", "lateral", "valid: 1..10000 per segment"}},
   };

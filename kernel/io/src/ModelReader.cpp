@@ -178,10 +178,15 @@ void readMaterials(const toml::table& root, const std::string& file, RotorModel&
 void readDisks(const toml::table& root, const std::string& file, RotorModel& m) {
   const Units& u = m.units;
   const int stations = m.stationCount();
+  FirstSeen at("the station");
   eachTable(io::arrayOfTables(root, "disk", file), "disk", file, [&](TomlTable& r, std::size_t index) {
     RigidBody b;
     b.name = r.text("name", "disk " + std::to_string(index));
     b.station = r.station("station", stations);
+    const std::string st = std::to_string(b.station + 1);
+    at.check(r, "station", st, st,
+             "give one [[disk]] per station (two bodies at one station: one disk with their total mass and "
+             "inertias about the common centre of gravity)");
     if (r.has("mass") && r.has("weight")) r.fail("weight", "conflicts with 'mass': give one");
     auto q = [&](const char* key) { return value(r, "disk", key, u, 0.0); };
     if (r.has("weight"))
@@ -315,10 +320,13 @@ void readActions(const toml::table& root, const std::string& file, RotorModel& m
 void readTorsionalSprings(const toml::table& root, const std::string& file, RotorModel& m) {
   const Units& u = m.units;
   const int stations = m.stationCount();
+  FirstSeen at("the station");
   eachTable(io::arrayOfTables(root, "torsional_spring", file), "torsional_spring", file,
             [&](TomlTable& r, std::size_t) {
               TorsionalSpring t;
               t.station = r.station("station", stations);
+              const std::string st = std::to_string(t.station + 1);
+              at.check(r, "station", st, st, "give one [[torsional_spring]] per station, with the sum of the stiffnesses");
               t.k = value(r, "torsional_spring", "k", u);
               r.finish({"station", "k"});
               m.torsional_springs.push_back(t);
