@@ -90,6 +90,9 @@ TEST(DeckReader, ValuesTheReportForbids) {
   // equal mass diameters D3 = D4 (segment 2: D4 = 2.4724 -> D3 = 2.4724)
   expectError(edit(kDeck, 5, 41, "    2.4724"), {"t.deck:5:", "Card 4 (shaft segment 2", "columns 51-60 (D4",
                                                   "equal mass diameters", "valid: D4 > D3 >= 0"});
+  // two lumped masses at one station (issue 17: they were summed silently)
+  expectError(edit(kDeck, 38, 6, "    1"), {"t.deck:38:", "Card 6 (lumped mass 2", "columns 6-10", "= 1",
+                                           "is already the station of lumped mass 1", "one lumped mass per station"});
   expectError(edit(kDeck, 3, 1, "   76"), {"t.deck:3:", "columns 1-5 (LSEG", "= 76 is out of range", "1..75",
                                           "maximum is 75 segments"});
   expectError(edit(kDeck, 3, 26, "   21"), {"t.deck:3:", "columns 26-30 (LEXI", "= 21", "1..20"});

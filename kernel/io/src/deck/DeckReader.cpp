@@ -135,6 +135,10 @@ void Reader::card6(int k) {
   in_.onlyFields(f);
   m.station = integer(f, 1);
   station(f[1], m.station);
+  for (const auto& other : d_.masses)  // two bodies at one station would be summed silently
+    if (other.station == m.station)
+      in_.reject(f[1], "= " + to_string(m.station), "is already the station of lumped mass " + to_string(other.index),
+                 "one lumped mass per station (give their sum on one card)");
   m.weight = real(f, 2);
   m.polar = real(f, 3);
   m.transverse = real(f, 4);
