@@ -62,6 +62,12 @@ target_link_libraries(test_study_report PRIVATE whirl_app)
 whirl_add_test(test_hostile_input cli/test_hostile_input.cpp)
 target_link_libraries(test_hostile_input PRIVATE whirl_app)
 
+# issue 17: output that cannot be written, convert's overwrites, input files that are not
+# regular files, the places of study and --set errors, library exceptions (the program)
+whirl_add_test(test_output_errors cli/test_output_errors.cpp)
+add_dependencies(test_output_errors whirl)
+target_compile_definitions(test_output_errors PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>")
+
 if(WHIRL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   # whirl_add_benchmark(<name> <sources...>): a Google Benchmark target (not run by CTest).

@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 #include <boost/program_options.hpp>
@@ -34,8 +37,8 @@ const char* kUsage =
     "                     [--reference section.key=v]... | [--exact FILE]  [--set section.key=value]...\n"
     "                     [--only TEXT]... [-o DIR]\n"
     "       whirl run DECK [options as above]     (a card deck of AFAPL-TR-78-6: *.deck, or Card 1 first)\n"
-    "       whirl convert DECK [-o MODEL.toml]    (writes MODEL.toml and MODEL.ini)\n"
-    "       whirl convert MODEL.toml... [-c STUDY.ini] --to deck [-o OUT.deck]\n"
+    "       whirl convert DECK [-o MODEL.toml] [--force]   (writes MODEL.toml and MODEL.ini)\n"
+    "       whirl convert MODEL.toml... [-c STUDY.ini] --to deck [-o OUT.deck] [--force]\n"
     "       whirl report RESULTS_DIR [-o report.html] [--gnuplot PATH] [--pdf]\n"
     "       whirl plugins [--markdown] [--plugin-dir DIR]...\n"
     "       whirl analyses [NAME] [--markdown] [--plugin-dir DIR]...   (every analysis and its study keys)\n"
@@ -44,6 +47,20 @@ const char* kUsage =
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// What the command line is doing, for the message of an exception that names no place
+/// (std::bad_alloc, a library's exception): the input it works on and the step.
+struct Activity {
+  std::string place = "whirl";
+  std::string doing = "starting";
+};
+
+/// A message on one line: line breaks become "; ".
+std::string oneLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at)) text.replace(at, 1, "; ");
+  return text;
+}
 
 /// One sub-command: its usage line, options and positional arguments.
 struct Command {
@@ -100,13 +117,15 @@ Command compareCommand() {
 }
 
 Command convertCommand() {
-  Command c{"convert", "whirl convert DECK [-o MODEL.toml] | whirl convert MODEL.toml... [-c STUDY.ini] --to deck [-o OUT.deck]",
-            "Converts a card deck into Whirl model and study files (one pair per part), or Whirl models into a deck.",
+  Command c{"convert", "whirl convert DECK [-o MODEL.toml] [--force] | whirl convert MODEL.toml... [-c STUDY.ini] --to deck [-o OUT.deck] [--force]",
+            "Converts a card deck into Whirl model and study files (one pair per part), or Whirl models into a deck. "
+            "An input file is never overwritten; an existing output file only with --force.",
             po::options_description("options"), {}};
   c.options.add_options()("input", po::value<std::vector<std::string>>()->composing(), "deck, or model files")(
       "output,o", po::value<std::string>(), "output file")("to", po::value<std::string>(), "deck or whirl")(
       "study,c", po::value<std::string>(), "study of a single model")(
-      "set", po::value<std::vector<std::string>>()->composing(), "study override");
+      "set", po::value<std::vector<std::string>>()->composing(), "study override")(
+      "force", po::bool_switch(), "overwrite existing output files (never an input file)");
   c.positional.add("input", -1);
   return c;
 }
@@ -188,30 +207,34 @@ StudyOptions studyOptions(const po::variables_map& vm) {
   return o;
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, Activity& now) {
   Command c = runCommand();
   const auto vm = parse(c, args, out);
   if (!vm) return 0;
   if (!vm->count("model")) throw UsageError("whirl run needs a model file");
   Registry registry;  // first: owns the plugin libraries, destroyed last
+  now.doing = "loading the plugins";
   loadPlugins(registry, *vm);
   StudyOptions o = studyOptions(*vm);
   o.output_dir = one(*vm, "output");
+  now.place = o.model_path;
+  now.doing = "running its study with 'whirl run' (results into " + o.output_dir + ")";
   const std::string layout = one(*vm, "layout");
   const bool deck_input = deck::looksLikeDeck(o.model_path);
   const bool figures = (*vm)["figures"].as<bool>() || (*vm)["report"].as<bool>();
   TerminalProgress progress;
   Results results;
   if (deck_input || deck::isReportLayout(layout)) deck::runLegacy(registry, o, deck_input, layout, out, progress);
-  else results = runToFolder(registry, o, out, progress);
+  else results = runToFolder(registry, o, out, progress, &err);
   if (!figures) return 0;
+  now.doing = "drawing the figures of " + o.output_dir;
   report::ReportRequest rq{o.output_dir, (*vm)["report"].as<bool>() ? o.output_dir + "/report.html" : "", {}};
   rq.gnuplot.executable = one(*vm, "gnuplot");
   if (deck_input || deck::isReportLayout(layout)) return report::drawResultsFolder(registry, rq, out, err);
   return report::drawResults(registry, results, rq, out, err);
 }
 
-int compare(const std::vector<std::string>& args, std::ostream& out) {
+int compare(const std::vector<std::string>& args, std::ostream& out, Activity& now) {
   Command c = compareCommand();
   const auto vm = parse(c, args, out);
   if (!vm) return 0;
@@ -223,6 +246,8 @@ int compare(const std::vector<std::string>& args, std::ostream& out) {
   o.exact_file = one(*vm, "exact");
   o.output_dir = one(*vm, "output");
   o.only = many(*vm, "only");
+  now.place = o.run.model_path;
+  now.doing = "comparing its runs with 'whirl compare' (into " + o.output_dir + ")";
   Registry registry;
   loadPlugins(registry, *vm);
   // on stderr, and only when stdout is a terminal too: a redirected report stays quiet
@@ -230,13 +255,15 @@ int compare(const std::vector<std::string>& args, std::ostream& out) {
   return compare::runComparison(registry, o, out, progress);
 }
 
-int convert(const std::vector<std::string>& args, std::ostream& out) {
+int convert(const std::vector<std::string>& args, std::ostream& out, Activity& now) {
   Command c = convertCommand();
   const auto vm = parse(c, args, out);
   if (!vm) return 0;
   if (!vm->count("input"))
     throw InputError("whirl convert needs an input: whirl convert DECK -o MODEL.toml | whirl convert MODEL.toml... --to deck -o OUT.deck");
   const auto inputs = many(*vm, "input");
+  now.place = inputs.front();
+  now.doing = "converting it with 'whirl convert'";
   const bool from_deck = deck::looksLikeDeck(inputs.front());
   const std::string to = vm->count("to") ? one(*vm, "to") : (from_deck ? "whirl" : "deck");
   if (to != "whirl" && to != "deck") throw InputError("whirl convert --to '" + to + "'; valid: deck, whirl");
@@ -244,7 +271,7 @@ int convert(const std::vector<std::string>& args, std::ostream& out) {
     if (!from_deck || inputs.size() != 1)
       throw InputError("whirl convert --to whirl needs one deck (a .deck file or a file whose first line is Card 1)");
     const std::string model = vm->count("output") ? one(*vm, "output") : fs::path(inputs.front()).replace_extension(".toml").string();
-    const auto parts = deck::convertDeck(inputs.front(), model);
+    const auto parts = deck::convertDeck(inputs.front(), model, (*vm)["force"].as<bool>());
     for (const auto& p : parts) {
       out << "wrote " << p.model << " and " << p.study << " (speed groups";
       for (int g : p.groups) out << " " << g;
@@ -258,6 +285,9 @@ int convert(const std::vector<std::string>& args, std::ostream& out) {
   if (from_deck) throw InputError("whirl convert --to deck needs Whirl model files, not a deck ('" + inputs.front() + "')");
   Registry registry;
   loadRegistry(registry, {});
+  std::vector<std::string> read = inputs;  // the models and the studies convertToDeck reads
+  for (const auto& m : inputs) read.push_back(deck::studyOf(m, one(*vm, "study")));
+  if (vm->count("output")) deck::checkOutputFile(one(*vm, "output"), read, (*vm)["force"].as<bool>());
   const std::string text = deck::convertToDeck(inputs, one(*vm, "study"), many(*vm, "set"), registry);
   if (vm->count("output")) {
     deck::writeTextFile(one(*vm, "output"), text);
@@ -268,7 +298,7 @@ int convert(const std::vector<std::string>& args, std::ostream& out) {
   return 0;
 }
 
-int reportFolder(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int reportFolder(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, Activity& now) {
   Command c = reportCommand();
   const auto vm = parse(c, args, out);
   if (!vm) return 0;
@@ -279,6 +309,8 @@ int reportFolder(const std::vector<std::string>& args, std::ostream& out, std::o
   rq.html_path = vm->count("output") ? one(*vm, "output") : (fs::path(rq.results_dir) / "report.html").string();
   rq.gnuplot.executable = one(*vm, "gnuplot");
   rq.gnuplot.pdf = (*vm)["pdf"].as<bool>();
+  now.place = rq.results_dir;
+  now.doing = "drawing its figures and writing " + rq.html_path + " with 'whirl report'";
   Registry registry;
   loadPlugins(registry, *vm);
   return report::drawResultsFolder(registry, rq, out, err);
@@ -306,34 +338,65 @@ int help(const std::vector<std::string>& rest, std::ostream& out) {
   return 0;
 }
 
+int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, Activity& now) {
+  if (args.empty()) throw UsageError("no command given");
+  const std::string cmd = args.front();
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  now.place = "whirl " + cmd;
+  now.doing = "running 'whirl " + cmd + "'";
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") return help(rest, out);
+  if (cmd == "--version") {
+    out << "whirl " << WHIRL_VERSION << " (kernel ABI " << kKernelAbiVersion << ")\n";
+    return 0;
+  }
+  if (cmd == "run") return run(rest, out, err, now);
+  if (cmd == "compare") return compare(rest, out, now);
+  if (cmd == "convert") return convert(rest, out, now);
+  if (cmd == "report") return reportFolder(rest, out, err, now);
+  if (cmd == "plugins" || cmd == "analyses") return list(cmd == "analyses", rest, out);
+  commandNamed(cmd);  // throws: unknown command
+  return 2;
+}
+
 }  // namespace
 
 int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Activity now;
+  const auto fail = [&](const std::string& place, const std::string& message) {
+    err << "whirl: error: " << place << ": " << oneLine(message) << "\n";
+    return 1;
+  };
   try {
-    if (args.empty()) throw UsageError("no command given");
-    const std::string cmd = args.front();
-    const std::vector<std::string> rest(args.begin() + 1, args.end());
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") return help(rest, out);
-    if (cmd == "--version") {
-      out << "whirl " << WHIRL_VERSION << " (kernel ABI " << kKernelAbiVersion << ")\n";
-      return 0;
-    }
-    if (cmd == "run") return run(rest, out, err);
-    if (cmd == "compare") return compare(rest, out);
-    if (cmd == "convert") return convert(rest, out);
-    if (cmd == "report") return reportFolder(rest, out, err);
-    if (cmd == "plugins" || cmd == "analyses") return list(cmd == "analyses", rest, out);
-    commandNamed(cmd);  // throws: unknown command
-    return 2;
+    const int code = dispatch(args, out, err, now);
+    errno = 0;
+    out.flush();
+    if (!out)  // the report went nowhere (stdout on a full disk, a closed pipe): not a success
+      return fail("standard output", std::string("the report could not be written") +
+                                         (errno ? std::string(": ") + std::strerror(errno) : std::string()));
+    return code;
   } catch (const UsageError& e) {
     err << "whirl: " << e.what() << "\n" << kUsage;
     return 2;
   } catch (const Error& e) {
-    err << "whirl: error: " << e.what() << "\n";
+    err << "whirl: error: " << oneLine(e.what()) << "\n";
     return 1;
+  } catch (const std::bad_alloc&) {
+    return fail(now.place, "memory was exhausted (std::bad_alloc) while " + now.doing);
+  } catch (const fs::filesystem_error& e) {
+    // "filesystem error: cannot create directories: Not a directory [out/x]" -> at out/x
+    std::string what = e.what();
+    const std::string prefix = "filesystem error: ";
+    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    const std::string path = e.path1().string();
+    if (!path.empty()) {
+      const auto at = what.rfind(" [" + path + "]");
+      if (at != std::string::npos) what = what.substr(0, at);
+    }
+    return fail(path.empty() ? now.place : path, what + " (while " + now.doing + ")");
   } catch (const std::exception& e) {
-    err << "whirl: error: " << e.what() << "\n";
-    return 1;
+    return fail(now.place, std::string(e.what()) + " (while " + now.doing + ")");
+  } catch (...) {
+    return fail(now.place, "an exception that is not a std::exception was thrown while " + now.doing);
   }
 }
 

@@ -1,9 +1,9 @@
 #include "whirl/io/deck/Convert.hpp"
 
 #include <filesystem>
-#include <fstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/Files.hpp"
 #include "whirl/io/deck/DeckReader.hpp"
 #include "whirl/io/deck/DeckToWhirl.hpp"
 #include "whirl/io/deck/DeckWriter.hpp"
@@ -16,10 +16,8 @@ namespace fs = std::filesystem;
 
 void writeTextFile(const std::string& path, const std::string& text) {
   const fs::path p = path;
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
-  std::ofstream out(p);
-  if (!out) throw InputError(p.string() + ": cannot write");
-  out << text;
+  if (p.has_parent_path()) createFolder(p.parent_path().string());
+  writeFileAtomically(path, text);
 }
 
 std::string studyOf(const std::string& model, const std::string& given) {
@@ -30,7 +28,16 @@ std::string studyOf(const std::string& model, const std::string& given) {
   return (fs::path(model).parent_path() / "study.ini").string();
 }
 
-std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::string& model) {
+void checkOutputFile(const std::string& output, const std::vector<std::string>& inputs, bool force) {
+  std::error_code ec;
+  if (!fs::exists(output, ec)) return;
+  for (const auto& in : inputs)
+    if (fs::equivalent(output, in, ec))
+      throw InputError(output + ": is the input file " + in + "; whirl convert never overwrites its input (give another -o)");
+  if (!force) throw InputError(output + ": exists; whirl convert overwrites a file only with --force (or give another -o)");
+}
+
+std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::string& model, bool force) {
   const Deck d = readDeckFile(deck);
   const auto parts = deckToWhirl(d);
   std::vector<ConvertedPart> out;
@@ -39,9 +46,16 @@ std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::strin
     if (parts.size() > 1 && k > 0) m = m.parent_path() / (m.stem().string() + "-" + std::to_string(k + 1) + ".toml");
     fs::path s = m;
     s.replace_extension(".ini");
-    writeTextFile(m.string(), parts[k].model_toml);
-    writeTextFile(s.string(), parts[k].study_ini);
+    if (s == m) throw InputError("-o " + model + ": the study is written to MODEL.ini; give the model file another extension (.toml)");
     out.push_back({m.string(), s.string(), parts[k].groups});
+  }
+  for (const auto& p : out) {  // nothing is written unless every file may be
+    checkOutputFile(p.model, {deck}, force);
+    checkOutputFile(p.study, {deck}, force);
+  }
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    writeTextFile(out[k].model, parts[k].model_toml);
+    writeTextFile(out[k].study, parts[k].study_ini);
   }
   return out;
 }

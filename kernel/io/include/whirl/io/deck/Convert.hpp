@@ -17,8 +17,14 @@ struct ConvertedPart {
 };
 
 /// Converts deck file `deck` into MODEL.toml + MODEL.ini (parts after the first:
-/// MODEL-2.toml, ...). InputError naming file, line and card for a bad deck.
-WHIRL_API std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::string& model);
+/// MODEL-2.toml, ...). InputError naming file, line and card for a bad deck; InputError
+/// (checkOutputFile) before anything is written if a file to write is the deck itself, or
+/// exists and `force` is false.
+WHIRL_API std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::string& model, bool force = false);
+
+/// InputError if `output` exists and is one of `inputs` (the same file, by
+/// std::filesystem::equivalent: also through links), or exists and `force` is false.
+WHIRL_API void checkOutputFile(const std::string& output, const std::vector<std::string>& inputs, bool force);
 
 /// The deck of Whirl models (each with its study: `study` for a single model, else MODEL.ini
 /// or study.ini beside it), checked to read back.
@@ -28,7 +34,7 @@ WHIRL_API std::string convertToDeck(const std::vector<std::string>& models, cons
 /// The study of a model given on the command line: `given`, else MODEL.ini, else study.ini beside it.
 WHIRL_API std::string studyOf(const std::string& model, const std::string& given);
 
-/// Writes `text` into `path` (creating its folder); InputError if it cannot.
+/// Writes `text` into `path` (creating its folder; writeFileAtomically()); Error if it cannot.
 WHIRL_API void writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace whirl::deck
