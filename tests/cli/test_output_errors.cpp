@@ -144,7 +144,7 @@ TEST(ConvertOverwrite, NeverOverwritesTheInputDeck) {
   const std::string before = slurpFile(d / "in.deck");
   for (const std::string force : {"", " --force"}) {
     const CliRun r = runCli("convert " + inQuotes(d / "in.deck") + " -o " + inQuotes(d / "in.deck") + force, d);
-    expectOneError(r, {(d / "in.deck").string() + ": is the input file", "never overwrites its input"});
+    expectOneError(r, {(d / "in.deck").string() + ": is the input file", "never writes over an input file"});
     EXPECT_EQ(slurpFile(d / "in.deck"), before) << force;
   }
   // also as the study written beside the model (a deck named x.ini), and through a link
@@ -152,6 +152,9 @@ TEST(ConvertOverwrite, NeverOverwritesTheInputDeck) {
   CliRun r = runCli("convert " + inQuotes(d / "x.ini") + " --force", d);
   expectOneError(r, {(d / "x.ini").string() + ": is the input file"});
   EXPECT_FALSE(fs::exists(d / "x.toml"));  // nothing written when one file may not be
+  r = runCli("run " + inQuotes(d / "x.ini") + " -o " + inQuotes(d), d);  // run converts into its folder
+  expectOneError(r, {(d / "x.ini").string() + ": is the input file"});
+  EXPECT_EQ(slurpFile(d / "x.ini"), before);
   fs::create_symlink(d / "in.deck", d / "link.toml");
   r = runCli("convert " + inQuotes(d / "in.deck") + " -o " + inQuotes(d / "link.toml") + " --force", d);
   expectOneError(r, {(d / "link.toml").string() + ": is the input file " + (d / "in.deck").string()});

@@ -91,6 +91,8 @@ void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_
     for (std::size_t k = 0; k < parts.size(); ++k) {
       const fs::path pdir = parts.size() > 1 ? dir / ("part" + std::to_string(k + 1)) : dir;
       const fs::path stem = pdir / fs::path(options.model_path).stem();
+      for (const char* ext : {".toml", ".ini"})  // rerunning into a folder replaces them, but never the deck
+        checkOutputFile(stem.string() + ext, {options.model_path}, true);
       writeTextFile(stem.string() + ".toml", parts[k].model_toml);
       writeTextFile(stem.string() + ".ini", parts[k].study_ini);
       StudyOptions ro = options;

@@ -33,7 +33,7 @@ void checkOutputFile(const std::string& output, const std::vector<std::string>& 
   if (!fs::exists(output, ec)) return;
   for (const auto& in : inputs)
     if (fs::equivalent(output, in, ec))
-      throw InputError(output + ": is the input file " + in + "; whirl convert never overwrites its input (give another -o)");
+      throw InputError(output + ": is the input file " + in + "; Whirl never writes over an input file (give another -o)");
   if (!force) throw InputError(output + ": exists; whirl convert overwrites a file only with --force (or give another -o)");
 }
 
