@@ -261,6 +261,11 @@ TEST(ErrorPlaces, StudyFileErrorsCarryFileAndLine) {
        study + ":4: key 'element.model'"},
       {"# an unknown analysis\n[analysis]\nrun = no_such, natural_frequencies\n",
        study + ":3: key 'analysis.run': entry 'no_such' is unknown for a rotor model"},
+      {"[analysis]\nrun = unbalance_response\n[unbalance_response]\nrpm_min = 100\nrpm_max = 1000\nstations = 2, 9\n"
+       "amounts = 1, 1\n",
+       study + ":6: key 'unbalance_response.stations': entry 9 is not a station number; valid: 1..3"},
+      {"[analysis]\nrun = critical_speeds\n[critical_speeds]\nspeed_groups_rpm = 4000:5000\n",
+       study + ":4: key 'critical_speeds.speed_groups_rpm': entry '4000:5000' is not lower:upper:points"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);

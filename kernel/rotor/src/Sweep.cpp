@@ -56,6 +56,7 @@ bool parseNumber(const std::string& text, double& v) {
   return !text.empty() && end && *end == '\0' && errno != ERANGE && std::isfinite(v);
 }
 
+/// A group `entry` of the list given at `key` (its origin, or "study: key 'sec.key'").
 SweepGroup parseGroup(const std::string& entry, const std::string& key, const AxisKeys& k) {
   const auto a = entry.find(':');
   const auto b = a == std::string::npos ? a : entry.find(':', a + 1);
@@ -64,13 +65,13 @@ SweepGroup parseGroup(const std::string& entry, const std::string& key, const Ax
                   parseNumber(entry.substr(0, a), lo) && parseNumber(entry.substr(a + 1, b - a - 1), hi) &&
                   parseNumber(entry.substr(b + 1), n);
   if (!ok)
-    throw InputError("study: " + key + " entry '" + entry + "' is not lower:upper:points (e.g. 4000:5000:11, in " +
+    throw InputError(key + ": entry '" + entry + "' is not lower:upper:points (e.g. 4000:5000:11, in " +
                      k.unit + ")");
   if (n != std::floor(n) || n < 2 || n > 100000)
-    throw InputError("study: " + key + " entry '" + entry + "': points must be a whole number 2..100000");
+    throw InputError(key + ": entry '" + entry + "': points must be a whole number 2..100000");
   for (double bound : {lo, hi})
     if (bound < 0.0 || bound > k.limit)
-      throw InputError("study: " + key + " entry '" + entry + "': bound " + significant(bound, 10) +
+      throw InputError(key + ": entry '" + entry + "': bound " + significant(bound, 10) +
                        " is out of range; valid: [0, " + significant(k.limit, 10) + "] " + k.unit);
   return SweepGroup{lo * k.to_si, hi * k.to_si, int(n)};
 }
@@ -101,12 +102,13 @@ Sweep readSweep(const ParamSet& p, const std::string& sec, SweepAxis axis, const
   if (grouped) {
     for (const std::string single : {k.min, k.max, d.count_key}) {
       if (p.given(single))
-        throw InputError("study: " + sec + " gives both " + k.groups + " and " + single +
+        throw InputError(p.origin(single) + ": " + sec + " gives both " + k.groups + " and " + single +
                          "; a group list carries its own bounds and point counts: use one form");
     }
     const auto& entries = p.words(k.groups);
     if (entries.empty()) throw InputError("study: " + gkey + " is empty; expected lower:upper:points, ...");
-    for (const auto& e : entries) sw.groups.push_back(parseGroup(e, gkey, k));
+    const std::string at = p.given(k.groups) ? p.origin(k.groups) : "study: key '" + gkey + "'";
+    for (const auto& e : entries) sw.groups.push_back(parseGroup(e, at, k));
   } else {
     const long n = p.integer(d.count_key);
     if (!p.has(k.min)) throw InputError("study: missing key '" + sec + "." + k.min + "'");

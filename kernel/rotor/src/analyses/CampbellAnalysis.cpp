@@ -49,7 +49,7 @@ class CampbellAnalysis final : public Analysis {
     rq_.modes = int(p.integer("modes"));
     rq_.orders = p.reals("orders");
     for (double r : rq_.orders)
-      if (!(r > 0.0)) throw InputError("study: campbell.orders must be positive");
+      if (!(r > 0.0)) throw InputError(placeOf(p, "campbell", "orders") + ": campbell.orders must be positive");
     makeGrid(rq_.nu_min, rq_.nu_max, rq_.points, rq_.spacing);
   }
   void prepare(AnalysisSystem& system, const std::string&) override { system.as<RotorSystem>("campbell"); }

@@ -166,15 +166,17 @@ class DampedModes final : public Analysis {
       for (double rpm : p.reals("speeds_rpm")) rq_.speeds.push_back(rpmToRadPerSec(rpm));
     readWindows(p);
     rq_.order = synchronous ? p.real("order") : 1.0;
-    if (!(rq_.order > 0.0)) throw InputError("study: " + sec_ + ".order must be positive");
+    if (!(rq_.order > 0.0)) throw InputError(placeOf(p, sec_, "order") + ": " + sec_ + ".order must be positive");
     if (rq_.window_points.empty()) {
       rq_.points = int(p.integer("points"));
-      if (rq_.points < 3 || rq_.points > 1000) throw InputError("study: " + sec_ + ".points must be 3..1000");
+      if (rq_.points < 3 || rq_.points > 1000)
+        throw InputError(placeOf(p, sec_, "points") + ": " + sec_ + ".points must be 3..1000");
     }
     rq_.modes = int(p.integer("modes"));
     senses(p, rq_.forward, rq_.backward);
     const auto& st = p.reals("starts");
-    if (st.size() % 2) throw InputError("study: " + sec_ + ".starts needs pairs (frequency Hz, system damping)");
+    if (st.size() % 2)
+      throw InputError(placeOf(p, sec_, "starts") + ": " + sec_ + ".starts needs pairs (frequency Hz, system damping)");
     starts_ = st;
     rq_.record = p.boolean("iteration_record");
     cross_ = p.boolean("cross_check");
@@ -248,12 +250,14 @@ class DampedModes final : public Analysis {
     const std::string gkey = sec_ + (synchronous_ ? ".speed_groups_rpm" : ".frequency_groups_hz");
     const std::string wkey = synchronous_ ? "windows_rpm" : "windows_hz";
     if (p.has(synchronous_ ? "speed_groups_rpm" : "frequency_groups_hz")) {
-      if (p.has(wkey)) throw InputError("study: " + sec_ + " gives both " + gkey + " and " + wkey + "; use one");
+      if (p.has(wkey)) throw InputError(placeOf(p, sec_, wkey) + ": " + sec_ + " gives both " + gkey + " and " + wkey + "; use one");
       const Sweep sweep = readSweep(p, sec_, axis, kGroups);
       for (const SweepGroup& g : sweep.groups) {
         rq_.windows.emplace_back(g.lo, g.hi);
         rq_.window_points.push_back(g.points);
-        if (g.points < 3) throw InputError("study: " + gkey + ": damped searches need at least 3 points per group");
+        if (g.points < 3)
+          throw InputError(placeOf(p, sec_, gkey.substr(sec_.size() + 1)) + ": " + gkey +
+                           ": damped searches need at least 3 points per group");
       }
       top_ = sweep.upper();
       rq_.spacing = sweep.spacing;
@@ -261,12 +265,13 @@ class DampedModes final : public Analysis {
     }
     const std::vector<double> w = p.has(wkey) ? p.reals(wkey) : std::vector<double>{};
     if (w.empty() || w.size() % 2)
-      throw InputError("study: " + sec_ + "." + wkey + " needs pairs of bounds (lo, hi, lo, hi, ...); got " +
+      throw InputError(placeOf(p, sec_, wkey) + ": " + sec_ + "." + wkey + " needs pairs of bounds (lo, hi, lo, hi, ...); got " +
                        std::to_string(w.size()) + " values (or give " + gkey + " = lower:upper:points, ...)");
     for (std::size_t i = 0; i < w.size(); i += 2) {
       const double f = synchronous_ ? rpmToRadPerSec(1.0) : hzToRadPerSec(1.0);
       if (!(w[i] > 0.0 && w[i + 1] > w[i]))
-        throw InputError("study: " + sec_ + "." + wkey + ": window " + std::to_string(i / 2 + 1) + " must have 0 < lo < hi");
+        throw InputError(placeOf(p, sec_, wkey) + ": " + sec_ + "." + wkey + ": window " + std::to_string(i / 2 + 1) +
+                         " must have 0 < lo < hi");
       rq_.windows.emplace_back(f * w[i], f * w[i + 1]);
       top_ = std::max(top_, f * w[i + 1]);
     }

@@ -172,13 +172,15 @@ class UnbalanceResponse final : public Analysis {
     stations_ = p.reals("stations");
     amounts_ = p.reals("amounts");
     phases_ = p.has("phases_deg") ? p.reals("phases_deg") : std::vector<double>(stations_.size(), 0.0);
+    stations_at_ = placeOf(p, kSec, "stations");
     if (stations_.empty()) throw InputError("study: unbalance_response.stations is missing (stations of the unbalances)");
     if (amounts_.size() != stations_.size() || phases_.size() != stations_.size())
-      throw InputError("study: unbalance_response.amounts and .phases_deg need one value per entry of .stations (" +
+      throw InputError(placeOf(p, kSec, amounts_.size() != stations_.size() ? "amounts" : "phases_deg") +
+                       ": unbalance_response.amounts and .phases_deg need one value per entry of .stations (" +
                        std::to_string(stations_.size()) + ")");
     unit_ = p.text("unit") == "auto" ? "" : p.text("unit");
     for (double a : amounts_)
-      if (!(a >= 0.0)) throw InputError("study: unbalance_response.amounts must be >= 0");
+      if (!(a >= 0.0)) throw InputError(placeOf(p, kSec, "amounts") + ": unbalance_response.amounts must be >= 0");
   }
 
   void prepare(AnalysisSystem& system, const std::string& instance) override {
@@ -191,9 +193,9 @@ class UnbalanceResponse final : public Analysis {
     else factor = 1.0;  // kg*m
     ub_.clear();
     for (std::size_t i = 0; i < stations_.size(); ++i)
-      ub_.push_back({station(model, stations_[i], "unbalance_response.stations"), factor * amounts_[i], phases_[i] / kDeg});
+      ub_.push_back({station(model, stations_[i], stations_at_), factor * amounts_[i], phases_[i] / kDeg});
     ctx_.prepare(rotor, revisions_, instance, kSec, false, speeds_.back());
-    checkLoads(model, unbalanceLoads(ub_, 1.0), "study: unbalance_response.stations");
+    checkLoads(model, unbalanceLoads(ub_, 1.0), stations_at_);
   }
 
   Results run(const AnalysisSystem& system, Progress& progress) const override {
@@ -214,6 +216,7 @@ class UnbalanceResponse final : public Analysis {
  private:
   std::map<std::string, RawParam> revisions_;
   std::vector<double> speeds_, stations_, amounts_, phases_;
+  std::string stations_at_;  ///< where stations was given, for messages
   std::string unit_;
   std::vector<Unbalance> ub_;
   DampedContext ctx_;
@@ -231,9 +234,11 @@ class AsynchronousResponse final : public Analysis {
       const auto& st = p.reals(what + "_stations");
       const auto& v = p.reals(what + "s");
       if (v.size() != 4 * st.size())
-        throw InputError("study: asynchronous_response." + what + "s needs 4 values (F1, G1, F2, G2) per entry of ." + what +
-                         "_stations (" + std::to_string(st.size()) + "); got " + std::to_string(v.size()));
+        throw InputError(placeOf(p, kSec, what + "s") + ": asynchronous_response." + what +
+                         "s needs 4 values (F1, G1, F2, G2) per entry of ." + what + "_stations (" +
+                         std::to_string(st.size()) + "); got " + std::to_string(v.size()));
       (moment ? moment_stations_ : force_stations_) = st;
+      stations_at_[moment ? 1 : 0] = placeOf(p, kSec, what + "_stations");
       (moment ? moments_ : forces_) = v;
     }
     if (force_stations_.empty() && moment_stations_.empty())
@@ -252,7 +257,7 @@ class AsynchronousResponse final : public Analysis {
       for (std::size_t i = 0; i < st.size(); ++i) {
         const Complex a1(model.units.toSI(q, v[4 * i]), model.units.toSI(q, v[4 * i + 1]));
         const Complex a2(model.units.toSI(q, v[4 * i + 2]), model.units.toSI(q, v[4 * i + 3]));
-        const int stn = station(model, st[i], "asynchronous_response." + what + "_stations");
+        const int stn = station(model, st[i], stations_at_[moment ? 1 : 0]);
         loads_.push_back(kind_ == "rotating" ? LateralLoad{stn, moment, a1, a2} : spaceFixedLoad(stn, moment, a1, a2));
       }
     }
@@ -281,6 +286,7 @@ class AsynchronousResponse final : public Analysis {
   std::map<std::string, RawParam> revisions_;
   double spin_ = 0.0;
   std::vector<double> freqs_, force_stations_, forces_, moment_stations_, moments_;
+  std::string stations_at_[2];  ///< where force_stations and moment_stations were given
   std::string kind_;
   std::vector<LateralLoad> loads_;
   DampedContext ctx_;

@@ -28,10 +28,17 @@ inline void senses(const ParamSet& p, bool& forward, bool& backward) {
   backward = w == "both" || w == "backward";
 }
 
-/// 0-based station of a 1-based station number given in `key`; InputError with the valid range.
-inline int station(const RotorModel& m, double v, const std::string& key) {
+/// Where the value of `key` of section `sec` comes from, to begin a message: its origin
+/// ("study.ini:7: key 'sec.key'", "--set sec.key=v"), or "study: key 'sec.key'" for a default.
+inline std::string placeOf(const ParamSet& p, const std::string& sec, const std::string& key) {
+  return p.given(key) ? p.origin(key) : "study: key '" + sec + "." + key + "'";
+}
+
+/// 0-based station of a 1-based station number given at `place` (placeOf); InputError with
+/// the valid range.
+inline int station(const RotorModel& m, double v, const std::string& place) {
   if (v != std::floor(v) || v < 1 || v > m.stationCount())
-    throw InputError("study: " + key + " entry " + std::to_string(v) + " is not a station number; valid: 1.." +
+    throw InputError(place + ": entry " + roundTrip(v) + " is not a station number; valid: 1.." +
                      std::to_string(m.stationCount()));
   return int(v) - 1;
 }

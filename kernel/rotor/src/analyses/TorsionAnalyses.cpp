@@ -177,7 +177,10 @@ class HolzerListing final : public Analysis {
 
 class TorsionalResponse final : public Analysis {
  public:
-  explicit TorsionalResponse(const ParamSet& p) : grid_(readGrid(p, "torsional_response").values), given_(p.reals("load_stations")) {}
+  explicit TorsionalResponse(const ParamSet& p)
+      : grid_(readGrid(p, "torsional_response").values),
+        given_(p.reals("load_stations")),
+        given_at_(placeOf(p, "torsional_response", "load_stations")) {}
 
   void prepare(AnalysisSystem& system, const std::string&) override {
     const RotorModel& model = system.as<RotorSystem>("torsional_response").model();
@@ -191,12 +194,9 @@ class TorsionalResponse final : public Analysis {
                        "' has no [[action]] with capability 'torque' (or code 2, 5, 6, 8)");
     loads_.clear();
     for (double v : given_) {
-      if (v != std::floor(v) || v < 1 || v > model.stationCount())
-        throw InputError("study: torsional_response.load_stations entry " + std::to_string(v) +
-                         " is not a station number; valid: 1.." + std::to_string(model.stationCount()));
-      const int st = int(v) - 1;
+      const int st = station(model, v, given_at_);
       if (std::find(torque_stations.begin(), torque_stations.end(), st) == torque_stations.end())
-        throw InputError("study: torsional_response.load_stations: a unit torque at station " + std::to_string(st + 1) +
+        throw InputError(given_at_ + ": a unit torque at station " + std::to_string(st + 1) +
                          ", which has no torsional capability (no [[action]] with 'torque' there); valid: " + valid);
       loads_.push_back(st);
     }
@@ -238,6 +238,7 @@ class TorsionalResponse final : public Analysis {
  private:
   std::vector<double> grid_;
   std::vector<double> given_;
+  std::string given_at_;  ///< where load_stations was given
   std::vector<int> loads_;
 };
 
