@@ -325,7 +325,19 @@ TEST(ErrorPlaces, LibraryExceptionsBecomeOneLine) {
 // Memory exhausted (std::bad_alloc) is a message, not an abort, naming the analysis. (A shock
 // of 1500 s holds ~10^9 samples; should their number get a declared limit, that error replaces
 // this one and the test needs another way to exhaust memory.)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WHIRL_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define WHIRL_TEST_ASAN 1
+#endif
+
 TEST(ErrorPlaces, ExhaustedMemoryIsOneLine) {
+#ifdef WHIRL_TEST_ASAN
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit and reports allocation failures itself";
+#endif
   const fs::path d = fresh("memory");
   const std::string cmd = "ulimit -v 400000; " + std::string(WHIRL_EXE) + " run " + kSource +
                           "/models/irvine_appendix_a/model.toml --set analysis.run=half_sine "
