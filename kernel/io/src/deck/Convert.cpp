@@ -34,7 +34,9 @@ void checkOutputFile(const std::string& output, const std::vector<std::string>& 
   for (const auto& in : inputs)
     if (fs::equivalent(output, in, ec))
       throw InputError(output + ": is the input file " + in + "; Whirl never writes over an input file (give another -o)");
-  if (!force) throw InputError(output + ": exists; whirl convert overwrites a file only with --force (or give another -o)");
+  // a device or pipe (/dev/stdout, /dev/null) is written into, not overwritten
+  if (!force && fs::is_regular_file(output, ec))
+    throw InputError(output + ": exists; whirl convert overwrites a file only with --force (or give another -o)");
 }
 
 std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::string& model, bool force) {

@@ -69,7 +69,7 @@ int writeAll(int fd, const std::string& text) {
 }
 
 /// The file a path names after following symbolic links in its last component (a link to a
-/// link, ...): the file that is to be replaced, so that the link itself is kept.
+/// link, ...), also when the last link dangles (the file it names is then created).
 fs::path followLinks(const fs::path& path) {
   fs::path p = path;
   std::error_code ec;
@@ -81,9 +81,15 @@ fs::path followLinks(const fs::path& path) {
   return p;
 }
 
-[[noreturn]] void cannotWrite(const std::string& path, const fs::path& target, const std::string& reason) {
-  const std::string shown = target == fs::path(path) ? path : path + " (-> " + target.string() + ")";
-  throw Error(shown + ": cannot write: " + reason);
+/// The destination as messages name it: the path, and the file a link leads to.
+std::string shown(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(path, ec))) return path;
+  return path + " (-> " + followLinks(path).string() + ")";
+}
+
+[[noreturn]] void cannotWrite(const std::string& path, const std::string& reason) {
+  throw Error(shown(path) + ": cannot write: " + reason);
 }
 
 std::atomic<unsigned> temporaries{0};
@@ -128,19 +134,24 @@ bool isRegularFile(const std::string& path) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
-  const fs::path target = followLinks(path);
   struct stat st {};
-  const bool exists = ::stat(target.c_str(), &st) == 0;
-  if (exists && S_ISDIR(st.st_mode)) cannotWrite(path, target, "it is a directory");
+  const bool exists = ::stat(path.c_str(), &st) == 0;  // through every link
+  if (exists && S_ISDIR(st.st_mode)) cannotWrite(path, "it is a directory");
   if (exists && !S_ISREG(st.st_mode)) {
-    // a device or FIFO cannot be replaced by a rename: write into it, checked the same way
-    Descriptor fd(::open(target.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK));
-    if (fd.get() < 0) cannotWrite(path, target, errnoText(errno));
+    // a device or FIFO (/dev/null, /dev/full, /dev/stdout on a pipe) cannot be replaced by a
+    // rename: write into it, checked the same way
+    Descriptor fd(::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK));
+    if (fd.get() < 0) cannotWrite(path, errnoText(errno));
     ::fcntl(fd.get(), F_SETFL, ::fcntl(fd.get(), F_GETFL) & ~O_NONBLOCK);
-    if (const int e = writeAll(fd.get(), text)) cannotWrite(path, target, errnoText(e));
-    if (const int e = fd.close()) cannotWrite(path, target, errnoText(e));
+    if (const int e = writeAll(fd.get(), text)) cannotWrite(path, errnoText(e));
+    if (const int e = fd.close()) cannotWrite(path, errnoText(e));
     return;
   }
+  // the file to replace: an existing one by its real path (through links, also /proc's), a
+  // new one where a dangling link points, else the path itself
+  std::error_code ec;
+  fs::path target = exists ? fs::canonical(path, ec) : followLinks(path);
+  if (ec) target = followLinks(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   fs::path temporary;
   int raw = -1;
@@ -150,11 +161,11 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     raw = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (raw < 0 && errno != EEXIST) break;
   }
-  if (raw < 0) cannotWrite(path, target, "cannot create a temporary file in " + dir.string() + ": " + errnoText(errno));
+  if (raw < 0) cannotWrite(path, "cannot create a temporary file in " + dir.string() + ": " + errnoText(errno));
   Descriptor fd(raw);
   const auto fail = [&](int e) {
     ::unlink(temporary.c_str());
-    cannotWrite(path, target, errnoText(e));
+    cannotWrite(path, errnoText(e));
   };
   if (exists && ::fchmod(fd.get(), st.st_mode & 07777) != 0) fail(errno);  // a replaced file keeps its mode
   if (const int e = writeAll(fd.get(), text)) fail(e);

@@ -23,7 +23,8 @@ struct ConvertedPart {
 WHIRL_API std::vector<ConvertedPart> convertDeck(const std::string& deck, const std::string& model, bool force = false);
 
 /// InputError if `output` exists and is one of `inputs` (the same file, by
-/// std::filesystem::equivalent: also through links), or exists and `force` is false.
+/// std::filesystem::equivalent: also through links), or is an existing regular file and `force`
+/// is false (a device such as /dev/stdout is written into, not overwritten).
 WHIRL_API void checkOutputFile(const std::string& output, const std::vector<std::string>& inputs, bool force);
 
 /// The deck of Whirl models (each with its study: `study` for a single model, else MODEL.ini
