@@ -310,6 +310,21 @@ TEST(ErrorPlaces, OverridesAreReported) {
   EXPECT_NE(r.err.find("whirl: note: --set analysis.run=modes overrides analysis.run = 'modes, transmissibility"),
             std::string::npos)
       << r.err;
+  // a deck's converted study, and whirl compare's --set (a --vary value is no override)
+  r = runCli("run " + kDeck + " --set analysis.run=critical_speeds -o " + inQuotes(d / "deck"), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("whirl: note: --set analysis.run=critical_speeds overrides analysis.run = 'static_loads, "
+                       "level1_listing, critical_speeds' of " + (d / "deck" / "critical_speeds.ini").string() + ":5\n"),
+            std::string::npos)
+      << r.err;
+  r = runCli("compare " + kJeffcott + " --vary natural_frequencies.points=20,30 --set natural_frequencies.f_max_hz=500 -o " +
+             inQuotes(d / "cmp"), d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("whirl: note: --set natural_frequencies.f_max_hz=500 overrides"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("natural_frequencies.points"), std::string::npos) << r.err;
+  r = runCli("compare " + kJeffcott + " --vary natural_frequencies.points=20,30 --set natural_frequencies.points=25 -o " +
+             inQuotes(d / "cmp2"), d);
+  expectOneError(r, {"--vary natural_frequencies.points and --set natural_frequencies.points=25 name the same key"});
 }
 
 // A library's exception (here nlohmann::json's, from a results.json with a wrong type) is the

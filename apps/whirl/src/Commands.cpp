@@ -224,7 +224,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   const bool figures = (*vm)["figures"].as<bool>() || (*vm)["report"].as<bool>();
   TerminalProgress progress;
   Results results;
-  if (deck_input || deck::isReportLayout(layout)) deck::runLegacy(registry, o, deck_input, layout, out, progress);
+  if (deck_input || deck::isReportLayout(layout)) deck::runLegacy(registry, o, deck_input, layout, out, progress, &err);
   else results = runToFolder(registry, o, out, progress, &err);
   if (!figures) return 0;
   now.doing = "drawing the figures of " + o.output_dir;
@@ -234,7 +234,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   return report::drawResults(registry, results, rq, out, err);
 }
 
-int compare(const std::vector<std::string>& args, std::ostream& out, Activity& now) {
+int compare(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, Activity& now) {
   Command c = compareCommand();
   const auto vm = parse(c, args, out);
   if (!vm) return 0;
@@ -252,7 +252,7 @@ int compare(const std::vector<std::string>& args, std::ostream& out, Activity& n
   loadPlugins(registry, *vm);
   // on stderr, and only when stdout is a terminal too: a redirected report stays quiet
   TerminalProgress progress(isatty(STDOUT_FILENO) != 0);
-  return compare::runComparison(registry, o, out, progress);
+  return compare::runComparison(registry, o, out, progress, &err);
 }
 
 int convert(const std::vector<std::string>& args, std::ostream& out, Activity& now) {
@@ -350,7 +350,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 0;
   }
   if (cmd == "run") return run(rest, out, err, now);
-  if (cmd == "compare") return compare(rest, out, now);
+  if (cmd == "compare") return compare(rest, out, err, now);
   if (cmd == "convert") return convert(rest, out, now);
   if (cmd == "report") return reportFolder(rest, out, err, now);
   if (cmd == "plugins" || cmd == "analyses") return list(cmd == "analyses", rest, out);

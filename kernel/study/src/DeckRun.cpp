@@ -74,7 +74,7 @@ Deck layoutDeck(const Registry& registry, const StudyOptions& options, std::vect
 }  // namespace
 
 void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_input, const std::string& layout,
-               std::ostream& out, Progress& progress) {
+               std::ostream& out, Progress& progress, std::ostream* notes) {
   const bool report = isReportLayout(layout);
   const fs::path dir = options.output_dir;
   std::vector<LoadedPart> loaded;
@@ -124,11 +124,11 @@ void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (!report) {
       if (runs.size() > 1) out << "\n=== Part " << k + 1 << " of " << runs.size() << " (" << runs[k].model_path << ")\n";
-      records.push_back(runToFolder(registry, runs[k], out, progress));
+      records.push_back(runToFolder(registry, runs[k], out, progress, notes));
       continue;
     }
     std::ostringstream whirl_report;  // Whirl's own printout goes to a file beside the results
-    records.push_back(runToFolder(registry, runs[k], whirl_report, progress));
+    records.push_back(runToFolder(registry, runs[k], whirl_report, progress, notes));
     writeTextFile((fs::path(runs[k].output_dir) / "whirl-report.txt").string(), whirl_report.str());
   }
   if (!left_out.empty())

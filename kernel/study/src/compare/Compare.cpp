@@ -220,9 +220,12 @@ std::string compareMarkdown(const CompareOptions& o, const Reference& reference,
 
 }  // namespace
 
-int runComparison(const Registry& registry, const CompareOptions& o, std::ostream& out, Progress& progress) {
+int runComparison(const Registry& registry, const CompareOptions& o, std::ostream& out, Progress& progress,
+                  std::ostream* notes) {
   checkReferenceOptions(o);
   const StudySettings base = baseSettings(o.run);
+  if (notes)
+    for (const auto& n : base.overrides()) *notes << "whirl: note: " << n << "\n";
   const std::vector<Combination> combos =
       combinations(o.axes, registry, [&base](const std::string& key) { return base.has(key) ? base.text(key, "") : ""; });
   const Reference reference = chooseReference(o, combos);

@@ -15,7 +15,9 @@ WHIRL_API bool isReportLayout(const std::string& layout);
 
 /// Runs a deck (`deck_input`), or a Whirl model in the report's layout. Parts of a deck with
 /// several bearing sets run into DIR/part1, DIR/part2, ...; the converted files are kept there.
+/// `notes` (optional) gets the overrides of each run's study, as runToFolder writes them.
 WHIRL_API void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_input,
-                         const std::string& layout, std::ostream& out, Progress& progress = silentProgress());
+                         const std::string& layout, std::ostream& out, Progress& progress = silentProgress(),
+                         std::ostream* notes = nullptr);
 
 }  // namespace whirl::deck

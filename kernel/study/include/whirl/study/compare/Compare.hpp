@@ -24,9 +24,10 @@ struct CompareOptions {
 };
 
 /// Checks every combination before anything runs (InputError naming the combination), runs
-/// them, writes the tables. Returns 0.
+/// them, writes the tables. Returns 0. `notes` (optional) gets the overrides of the --set
+/// options over the study ("whirl: note: ..."; a --vary value is no override, it is the point).
 WHIRL_API int runComparison(const Registry& registry, const CompareOptions& options, std::ostream& out,
-                            Progress& progress = silentProgress());
+                            Progress& progress = silentProgress(), std::ostream* notes = nullptr);
 
 /// The figures of a comparison: error versus refinement per varied numeric key.
 WHIRL_API std::vector<Figure> compareFigures(const FigureInput& in);
