@@ -337,6 +337,16 @@ TEST(ErrorPlaces, LibraryExceptionsBecomeOneLine) {
   expectOneError(r, {"whirl: error: " + (d / "res").string() + ": [json.exception.type_error", "(while drawing its figures"});
 }
 
+// A std::filesystem error (here: a results folder that is a link to itself) names its path.
+TEST(ErrorPlaces, FilesystemErrorsNameTheirPath) {
+  const fs::path d = fresh("fs_error");
+  fs::create_symlink(d / "loop", d / "loop");
+  const CliRun r = runCli("report " + inQuotes(d / "loop"), d);
+  expectOneError(r, {"whirl: error: " + (d / "loop" / "results.json").string() + ": ", "Too many levels of symbolic links",
+                     "(while drawing its figures"});
+  EXPECT_EQ(r.err.find("filesystem error:"), std::string::npos) << r.err;
+}
+
 // Memory exhausted (std::bad_alloc) is a message, not an abort, naming the analysis. (A shock
 // of 1500 s holds ~10^9 samples; should their number get a declared limit, that error replaces
 // this one and the test needs another way to exhaust memory.)
