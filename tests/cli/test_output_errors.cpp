@@ -347,9 +347,10 @@ TEST(ErrorPlaces, FilesystemErrorsNameTheirPath) {
   EXPECT_EQ(r.err.find("filesystem error:"), std::string::npos) << r.err;
 }
 
-// Memory exhausted (std::bad_alloc) is a message, not an abort, naming the analysis. (A shock
-// of 1500 s holds ~10^9 samples; should their number get a declared limit, that error replaces
-// this one and the test needs another way to exhaust memory.)
+// Memory exhausted (std::bad_alloc) is a message, not an abort, naming the analysis. A shock
+// of 100 s needs about 300 MB (a default run of this model fits in 100 MB of address space):
+// well above the 150 MB allowed here, well below the 1 GB at which a declared limit of shock
+// runs refuses before allocating.
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define WHIRL_TEST_ASAN 1
@@ -364,9 +365,9 @@ TEST(ErrorPlaces, ExhaustedMemoryIsOneLine) {
   GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit and reports allocation failures itself";
 #endif
   const fs::path d = fresh("memory");
-  const std::string cmd = "ulimit -v 400000; " + std::string(WHIRL_EXE) + " run " + kSource +
+  const std::string cmd = "ulimit -v 150000; " + std::string(WHIRL_EXE) + " run " + kSource +
                           "/models/irvine_appendix_a/model.toml --set analysis.run=half_sine "
-                          "--set half_sine.end_time_s=1500 --set output.histories=false -o " +
+                          "--set half_sine.end_time_s=100 --set output.histories=false -o " +
                           inQuotes(d / "out") + " >/dev/null 2>" + inQuotes(d / "err");
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal";
