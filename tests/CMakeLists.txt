@@ -21,6 +21,7 @@ whirl_add_test(test_kernel
   unit/test_band_matrix.cpp
   unit/test_spline.cpp
   unit/test_csv_reader.cpp
+  unit/test_files.cpp
   unit/test_model_reader.cpp
   unit/test_toml_guard.cpp)
 
@@ -61,6 +62,12 @@ target_link_libraries(test_study_report PRIVATE whirl_app)
 # issue 17: hostile model and study inputs give one InputError with file, line, key, value, range
 whirl_add_test(test_hostile_input cli/test_hostile_input.cpp)
 target_link_libraries(test_hostile_input PRIVATE whirl_app)
+
+# issue 17: output that cannot be written, convert's overwrites, input files that are not
+# regular files, the places of study and --set errors, library exceptions (the program)
+whirl_add_test(test_output_errors cli/test_output_errors.cpp)
+add_dependencies(test_output_errors whirl)
+target_compile_definitions(test_output_errors PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>")
 
 if(WHIRL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -74,7 +74,7 @@ Deck layoutDeck(const Registry& registry, const StudyOptions& options, std::vect
 }  // namespace
 
 void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_input, const std::string& layout,
-               std::ostream& out, Progress& progress) {
+               std::ostream& out, Progress& progress, std::ostream* notes) {
   const bool report = isReportLayout(layout);
   const fs::path dir = options.output_dir;
   std::vector<LoadedPart> loaded;
@@ -91,6 +91,8 @@ void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_
     for (std::size_t k = 0; k < parts.size(); ++k) {
       const fs::path pdir = parts.size() > 1 ? dir / ("part" + std::to_string(k + 1)) : dir;
       const fs::path stem = pdir / fs::path(options.model_path).stem();
+      for (const char* ext : {".toml", ".ini"})  // rerunning into a folder replaces them, but never the deck
+        checkOutputFile(stem.string() + ext, {options.model_path}, true);
       writeTextFile(stem.string() + ".toml", parts[k].model_toml);
       writeTextFile(stem.string() + ".ini", parts[k].study_ini);
       StudyOptions ro = options;
@@ -122,11 +124,11 @@ void runLegacy(const Registry& registry, const StudyOptions& options, bool deck_
   for (std::size_t k = 0; k < runs.size(); ++k) {
     if (!report) {
       if (runs.size() > 1) out << "\n=== Part " << k + 1 << " of " << runs.size() << " (" << runs[k].model_path << ")\n";
-      records.push_back(runToFolder(registry, runs[k], out, progress));
+      records.push_back(runToFolder(registry, runs[k], out, progress, notes));
       continue;
     }
     std::ostringstream whirl_report;  // Whirl's own printout goes to a file beside the results
-    records.push_back(runToFolder(registry, runs[k], whirl_report, progress));
+    records.push_back(runToFolder(registry, runs[k], whirl_report, progress, notes));
     writeTextFile((fs::path(runs[k].output_dir) / "whirl-report.txt").string(), whirl_report.str());
   }
   if (!left_out.empty())
