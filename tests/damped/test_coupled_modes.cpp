@@ -53,8 +53,10 @@ struct CoupledRun {
 CoupledRun run(const fs::path& scratch, const std::string& name, const std::string& model, const std::string& args) {
   const fs::path file = scratch / (name + ".toml");
   std::ofstream(file) << model;
-  const fs::path out = scratch / name;
-  const auto r = whirl::test::runWhirl("run " + file.string() + " -c /dev/null " + args + " -o " + out.string(), scratch);
+  const fs::path out = scratch / name, study = scratch / "empty_study.ini";
+  std::ofstream(study) << "# every setting from --set\n";
+  const auto r = whirl::test::runWhirl("run " + file.string() + " -c " + study.string() + " " + args + " -o " + out.string(),
+                                       scratch);
   return {r.code, r.out, r.err, out};
 }
 
