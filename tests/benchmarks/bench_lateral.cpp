@@ -102,6 +102,37 @@ void FirstTenForwardModes(benchmark::State& state) {
 }
 BENCHMARK(FirstTenForwardModes)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 
+/// Natural frequencies of the 32-segment sample rotor at 8000 rpm, 10-1000 Hz, on linear
+/// bearings: isotropic (forward and backward searched apart) or anisotropic (kyy = kxx / 2:
+/// the coupled forward/backward system, twice the size, complex, labelled by orbit).
+void NaturalFrequenciesSampleRotor(benchmark::State& state, bool anisotropic) {
+  const RotorModel m = readModelFile(std::string(WHIRL_SOURCE_DIR) + "/models/tonnesen_lund/model.toml");
+  RawParams p = anisotropic ? test::params({{"kxx", "1.4e8"}, {"kyy", "7e7"}}) : test::params({{"k", "1.4e8"}});
+  std::vector<std::unique_ptr<BearingImpedance>> owned;
+  std::vector<const BearingImpedance*> view;
+  for (std::size_t b = 0; b < m.bearings.size(); ++b) {
+    owned.push_back(test::registry().make<BearingImpedance>("linear", p, Units(), "bench"));
+    view.push_back(owned.back().get());
+  }
+  auto el = test::element("euler_distributed");
+  auto search = test::search("newton");
+  NaturalFrequencyRequest rq;
+  rq.speeds = {8000 * 2 * kPi / 60};
+  rq.nu_min = 2 * kPi * 10.0;
+  rq.nu_max = 2 * kPi * 1000.0;
+  rq.points = 40;
+  rq.shapes = true;
+  std::size_t modes = 0;
+  for (auto _ : state) {
+    const auto f = naturalFrequencies(m, *el, view, *search, rq);
+    modes = f.size();
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.counters["modes"] = double(modes);
+}
+BENCHMARK_CAPTURE(NaturalFrequenciesSampleRotor, isotropic, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(NaturalFrequenciesSampleRotor, anisotropic, true)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -56,10 +56,11 @@ class BandMatrix {
 
   /// In-place LU with partial pivoting. Returns false if an exactly zero pivot occurred
   /// (the matrix is singular); the factorisation is still usable for the determinant (0).
-  /// The rotor's lateral (3, 3) and torsional (1, 1) bandwidths run a version compiled for
-  /// them (unrolled inner loops); any other bandwidth the general one.
+  /// The rotor's lateral (3, 3), coupled lateral (5, 5) and torsional (1, 1) bandwidths run a
+  /// version compiled for them (unrolled inner loops); any other bandwidth the general one.
   bool factorLU() {
     if (kl_ == 3 && ku_ == 3) return factorLU<3, 3>();
+    if (kl_ == 5 && ku_ == 5) return factorLU<5, 5>();  // the coupled lateral system
     if (kl_ == 1 && ku_ == 1) return factorLU<1, 1>();
     return factorLU<-1, -1>();
   }
@@ -150,7 +151,8 @@ class BandMatrix {
       if (d == 0.0) d = 1e-300;
       const int km = std::min(b, n_ - 1 - j);
       for (int p = 1; p <= km; ++p) {
-        const Scalar l = work.ab(kv + p, j) / Scalar(d);
+        // complex: divide by the real pivot part by part (no complex division)
+        const Scalar l = work.ab(kv + p, j) / d;
         if (l == Scalar(0)) continue;
         for (int c = j + 1; c <= std::min(j + b, n_ - 1); ++c) {
           work.ab(kv + j + p - c, c) -= l * work.ab(kv + j - c, c);
