@@ -43,6 +43,19 @@ TEST(TomlGuard, RefusesATableHeaderWithThreeBrackets) {
   EXPECT_NE(e.find("guard.toml:12: a table header opens with '[[['"), std::string::npos) << e;
 }
 
+// Found by fuzz_model (tests/fuzz): a header whose first character cannot start a key.
+TEST(TomlGuard, RefusesATableHeaderThatCannotStartAKey) {
+  for (const std::string header : {"[{", "[{a}]", "[=]", "[.a]", "[#]", "[", "[ {", "[[{", "[[ [a]]", "[[=]]", "[]"}) {
+    const std::string e = errorOf(kModel + header + "\n");
+    EXPECT_NE(e.find("guard.toml:12: a table header must start with a key"), std::string::npos) << header << ": " << e;
+  }
+  // quoted and bare keys, with blanks, still read as headers
+  for (const std::string ok : {"[ disk ]", "[\"a b\"]", "['x']", "[[ segment ]]", "[-a]", "[_1]"}) {
+    const std::string e = errorOf(kModel + ok + "\n");
+    EXPECT_EQ(e.find("a table header"), std::string::npos) << ok << ": " << e;
+  }
+}
+
 TEST(TomlGuard, RefusesANonAsciiCharacterAfterAValue) {
   const std::string e = errorOf("a = 1\xc3\xa9\n");  // a = 1é
   EXPECT_NE(e.find("guard.toml:1: a non-ASCII character outside a string or comment"), std::string::npos) << e;

@@ -49,8 +49,7 @@ class Guard {
       } else if (c == '\n') {
         newline();
       } else {
-        if (c == '[' && line_start_ && depth_ == 0 && t_.compare(i_, 3, "[[[") == 0)
-          fail("a table header opens with '[[[' (valid: [table] or [[array-of-tables]])");
+        if (c == '[' && line_start_ && depth_ == 0) header();
         if (c == '[' || c == '{') ++depth_;
         if ((c == ']' || c == '}') && depth_ > 0) --depth_;
         if (c != ' ' && c != '\t' && c != '\r') line_start_ = false;
@@ -62,6 +61,19 @@ class Guard {
  private:
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(name_ + ":" + std::to_string(line_) + ": " + what);
+  }
+  /// A table header at i_: '[' or '[[', blanks, then a key must start (a bare-key character or
+  /// a quote); toml++ 3.3.0's parse_key assumes so and misbehaves otherwise ("[[[", "[{", "[=").
+  void header() const {
+    if (t_.compare(i_, 3, "[[[") == 0) fail("a table header opens with '[[[' (valid: [table] or [[array-of-tables]])");
+    std::size_t k = i_ + (t_.compare(i_, 2, "[[") == 0 ? 2 : 1);
+    while (k < t_.size() && (t_[k] == ' ' || t_[k] == '\t')) ++k;
+    const char first = k < t_.size() ? t_[k] : '\n';
+    const bool key = (first >= 'A' && first <= 'Z') || (first >= 'a' && first <= 'z') || (first >= '0' && first <= '9') ||
+                     first == '_' || first == '-' || first == '"' || first == '\'';
+    if (!key)
+      fail("a table header must start with a key (letters, digits, '_', '-' or a quoted key), not " +
+           (first == '\n' || first == '\r' ? std::string("the end of the line") : "'" + std::string(1, first) + "'"));
   }
   void newline() {
     ++line_;

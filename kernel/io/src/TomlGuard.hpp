@@ -8,8 +8,9 @@
 ///   comments, so outside them it is refused as the syntax error it is; inside a multi-line basic
 ///   string it is refused right after a line-ending backslash (the one place toml++ skips
 ///   whitespace inside a string, issue 190), which valid TOML allows but no Whirl file needs;
-/// - a table header that opens with three brackets (`[[[`), which violates an assumption of
-///   parse_key;
+/// - a table header that opens with three brackets (`[[[`) or whose first character after `[`
+///   or `[[` (and blanks) cannot start a key (`[{`, `[=`, `[`), which violate an assumption of
+///   parse_key (an assertion in debug builds, undefined behaviour otherwise; found by fuzzing);
 /// - malformed UTF-8 (overlong forms, surrogates, truncated sequences), which TOML forbids.
 /// The guard can be removed once the oldest toml++ Whirl builds against contains PR 305 and
 /// handles `[[[` (checked by tests/unit/test_toml_guard.cpp under UBSan: remove the guard call
