@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "DeckReaderImpl.hpp"
 #include "whirl/core/Error.hpp"
@@ -48,6 +49,18 @@ void Reader::card1() {
 void Reader::card2() {
   in_.next("Card 2 (title)");
   const std::string id = in_.text(1, 16), title = in_.text(17, 64);
+  // the report's cards are 80-column ASCII; the text becomes a TOML string and a comment
+  for (const auto& [text, first, what] :
+       {std::tuple<const std::string&, int, const char*>{id, 1, "identification"}, {title, 17, "title"}}) {
+    for (std::size_t k = 0; k < text.size(); ++k) {
+      const unsigned char c = static_cast<unsigned char>(text[k]);
+      if ((c >= 0x20 && c < 0x7f) || c == '\t') continue;
+      static const char* hex = "0123456789ABCDEF";
+      throw InputError(in_.place().file + ":" + std::to_string(in_.place().line) + ": Card 2 (" + what + "), column " +
+                       std::to_string(first + int(k)) + ": byte 0x" + std::string{hex[c >> 4], hex[c & 15]} +
+                       "; valid: printable ASCII (the report's cards are 80-column ASCII text)");
+    }
+  }
   auto trim = [](std::string s) {
     const auto e = s.find_last_not_of(' ');
     return e == std::string::npos ? std::string() : s.substr(0, e + 1);
