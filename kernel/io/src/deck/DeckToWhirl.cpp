@@ -6,8 +6,9 @@
 #include <map>
 #include <sstream>
 
-#include "whirl/io/deck/DeckStudy.hpp"
 #include "whirl/core/Error.hpp"
+#include "whirl/io/ModelReader.hpp"
+#include "whirl/io/deck/DeckStudy.hpp"
 
 namespace whirl::deck {
 
@@ -195,6 +196,38 @@ std::string modelText(const Deck& d, const Config& c, const std::vector<int>& gr
   return os.str();
 }
 
+/// Reads the converted model back; a value the model reader refuses (a range of issue 17: the
+/// deck reader checks the report's own limits, the model reader the physical ones) is an
+/// InputError naming the deck and the card the value came from (the "# Card ..." comment of
+/// the converted section).
+void checkReadsBack(const Deck& d, const std::string& toml) {
+  const std::string name = d.file + " (converted)";
+  try {
+    (void)readModelText(toml, name);
+  } catch (const InputError& e) {
+    std::string msg = e.what(), card = "a card";
+    long line = 0;
+    if (msg.compare(0, name.size() + 1, name + ":") == 0) {
+      const std::size_t colon = msg.find(':', name.size() + 1);
+      if (colon != std::string::npos) {
+        try {
+          line = std::stol(msg.substr(name.size() + 1, colon - name.size() - 1));
+          msg = msg.substr(colon + 2);
+        } catch (const std::exception&) {
+          line = 0;
+        }
+      }
+    }
+    std::istringstream in(toml);
+    std::string text;
+    for (long k = 1; std::getline(in, text) && (line == 0 || k <= line); ++k) {
+      const std::size_t at = text.find("# Card ");
+      if (at != std::string::npos && !text.empty() && text[0] == '[') card = text.substr(at + 2);
+    }
+    throw InputError(d.file + ": " + card + ": " + msg + " (in the model the deck converts to)");
+  }
+}
+
 }  // namespace
 
 std::vector<WhirlPart> deckToWhirl(const Deck& d) {
@@ -218,6 +251,7 @@ std::vector<WhirlPart> deckToWhirl(const Deck& d) {
         if (!configs[std::size_t(g - 1)][b].sameLevelTwo(base[b]))
           revisions[g].push_back({"bearing.B" + to_string(d.bearings[b].index), revisionText(configs[std::size_t(g - 1)][b])});
     p.model_toml = modelText(d, base, p.groups);
+    checkReadsBack(d, p.model_toml);
     p.study_ini = deckStudy(d, p.groups, revisions);
   }
   return parts;
