@@ -44,6 +44,30 @@ whirl_add_test(test_plugins plugins/test_loader.cpp)
 add_dependencies(test_plugins fixture_abi_mismatch fixture_not_a_plugin fixture_duplicate_key)
 target_compile_definitions(test_plugins PRIVATE WHIRL_FIXTURE_DIR="${WHIRL_FIXTURE_DIR}")
 
+# Faulty plugins (issue 17, item 5), each in a folder of its own so that a run loads only the
+# one it is given with --plugin-dir: faulty_plugins (faults in every interface, one key each)
+# and the plugins whose registration fails (bad_registration.cpp, one fault per object).
+set(WHIRL_FAULTY_DIR ${PROJECT_BINARY_DIR}/tests/faulty)
+add_library(fixture_faulty_plugins MODULE plugins/fixtures/faulty_plugins.cpp)
+set(WHIRL_FAULTY_TARGETS fixture_faulty_plugins)
+set_target_properties(fixture_faulty_plugins PROPERTIES OUTPUT_NAME faulty_plugins
+  LIBRARY_OUTPUT_DIRECTORY ${WHIRL_FAULTY_DIR}/faulty_plugins)
+set(bad_index 0)
+foreach(bad bad_key_empty bad_key_chars registration_throws_int registration_throws_runtime)
+  math(EXPR bad_index "${bad_index} + 1")
+  add_library(fixture_${bad} MODULE plugins/fixtures/bad_registration.cpp)
+  target_compile_definitions(fixture_${bad} PRIVATE BAD_REGISTRATION=${bad_index})
+  set_target_properties(fixture_${bad} PROPERTIES OUTPUT_NAME ${bad} LIBRARY_OUTPUT_DIRECTORY ${WHIRL_FAULTY_DIR}/${bad})
+  list(APPEND WHIRL_FAULTY_TARGETS fixture_${bad})
+endforeach()
+foreach(t ${WHIRL_FAULTY_TARGETS})
+  target_link_libraries(${t} PRIVATE whirl::kernel Boost::headers)
+  set_target_properties(${t} PROPERTIES PREFIX "")
+endforeach()
+whirl_add_test(test_plugin_faults plugins/test_plugin_faults.cpp)
+add_dependencies(test_plugin_faults whirl ${WHIRL_FAULTY_TARGETS})
+target_compile_definitions(test_plugin_faults PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>" WHIRL_FAULTY_DIR="${WHIRL_FAULTY_DIR}")
+
 whirl_add_test(test_cli cli/test_cli.cpp)
 add_dependencies(test_cli whirl)
 target_compile_definitions(test_cli PRIVATE WHIRL_EXE="$<TARGET_FILE:whirl>")
@@ -60,6 +84,7 @@ target_link_libraries(test_study_report PRIVATE whirl_app)
 # issue 17: hostile model and study inputs give one InputError with file, line, key, value, range
 whirl_add_test(test_hostile_input cli/test_hostile_input.cpp)
 target_link_libraries(test_hostile_input PRIVATE whirl_app)
+
 
 if(WHIRL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -83,7 +83,8 @@ RotorSystem::~RotorSystem() = default;
 
 void RotorSystem::addBearing(BearingSet& set, std::size_t index, const BearingSpec& b, const Typed& typed,
                              const std::string& context) const {
-  set.owned.push_back(registry_.make<BearingImpedance>(b.model, withoutFilled(b.params, typed), model_.units, context, typed));
+  set.owned.push_back(
+      registry_.make<BearingImpedance>(b.model, withoutFilled(b.params, typed), model_.units, context, typed, "bearing " + b.name));
   if (b.pedestal) set.owned.push_back(std::make_unique<PedestalBearing>(*set.owned.back(), *b.pedestal));
   set.view[index] = set.owned.back().get();
 }

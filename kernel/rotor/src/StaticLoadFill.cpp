@@ -65,7 +65,8 @@ std::vector<FilledStaticLoad> fillStaticLoads(const Registry& registry, RotorMod
   for (std::size_t i = 0; i < n; ++i) {
     if (takes[i]) continue;
     const BearingSpec& b = model.bearings[i];
-    owned.push_back(registry.make<BearingImpedance>(b.model, b.params, model.units, b.origin + ": bearing '" + b.name + "'"));
+    owned.push_back(registry.make<BearingImpedance>(b.model, b.params, model.units, b.origin + ": bearing '" + b.name + "'", {},
+                                                   "bearing " + b.name));
     if (b.pedestal) owned.push_back(std::make_unique<PedestalBearing>(*owned.back(), *b.pedestal));
     view[i] = owned.back().get();
   }

@@ -42,7 +42,12 @@ void Registry::loadFile(const std::filesystem::path& file) {
   if (!lib.has("whirl_register_plugin") || !lib.has("whirl_plugin_abi")) {
     throw PluginError(where + " is not a Whirl plugin (no whirl_register_plugin entry)");
   }
-  const int abi = lib.get_alias<AbiFn>("whirl_plugin_abi")();
+  int abi = 0;
+  try {
+    abi = lib.get_alias<AbiFn>("whirl_plugin_abi")();
+  } catch (...) {
+    throw PluginError(where + ": its whirl_plugin_abi entry threw");
+  }
   if (abi != kKernelAbiVersion) {
     throw PluginError(where + " was built against kernel ABI version " + std::to_string(abi) +
                       ", this kernel is version " + std::to_string(kKernelAbiVersion) +
@@ -57,10 +62,34 @@ void Registry::loadFile(const std::filesystem::path& file) {
   try {
     kept.get_alias<RegisterFn>("whirl_register_plugin")(*this);
   } catch (...) {
+    // the plugin's registration is all or nothing: drop what it registered before the throw
+    for (auto& [kind, t] : tables_) t->eraseSource(current_source_);
     current_source_ = previous;
-    throw;
+    try {
+      throw;
+    } catch (const PluginError&) {
+      throw;  // names the file already (duplicate or invalid key)
+    } catch (const std::exception& e) {
+      throw PluginError(where + ": its registration failed: " + e.what());
+    } catch (...) {
+      throw PluginError(where + ": its registration threw a non-standard exception (not derived from std::exception)");
+    }
   }
   current_source_ = previous;
+}
+
+bool Registry::validKey(const std::string& key) {
+  if (key.empty() || key.size() > 64 || !(key[0] >= 'a' && key[0] <= 'z')) return false;
+  return std::all_of(key.begin(), key.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
+}
+
+void Registry::checkKey(const char* kind, const std::string& key) const {
+  if (validKey(key)) return;
+  std::string shown;
+  for (char c : key) shown += (c >= ' ' && c <= '~') ? std::string(1, c) : "?";
+  throw PluginError(std::string(kind) + " key '" + shown + "' (from " + current_source_ + ") is not a valid key" +
+                    (key.empty() ? " (it is empty)" : "") +
+                    ": a key is 1 to 64 of a-z, 0-9 and '_', starting with a letter");
 }
 
 int Registry::loadDirectory(const std::filesystem::path& dir) {

@@ -18,6 +18,7 @@
 #include "whirl/core/Error.hpp"
 #include "whirl/core/Export.hpp"
 #include "whirl/core/Params.hpp"
+#include "whirl/plugin/Guard.hpp"
 #include "whirl/plugin/PluginInfo.hpp"
 // The interfaces, for the users of the registry (each specializes InterfaceKind):
 #include "whirl/analysis/Analysis.hpp"
@@ -31,7 +32,8 @@ namespace whirl {
 
 /// Bumped whenever an interface, a registry type or a shared struct changes layout.
 /// 4: generic registry tables, the Analysis interface, AssembledRotor in DampedSystem.
-constexpr int kKernelAbiVersion = 4;
+/// 5: registry tables can drop the entries of a plugin whose registration failed.
+constexpr int kKernelAbiVersion = 5;
 
 class WHIRL_API Registry {
  public:
@@ -43,7 +45,11 @@ class WHIRL_API Registry {
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
 
-  /// Register `key` for interface I. Throws PluginError on a duplicate key.
+  /// Source of what the kernel registers itself (trusted code: not guarded).
+  static constexpr const char* kBuiltIn = "(built in)";
+
+  /// Register `key` for interface I. Throws PluginError on a duplicate key or a key that is
+  /// not a valid key (validKey).
   template <class I>
   void add(const std::string& key, std::string description, ParamSchema schema, Factory<I> make) {
     Info<I> info;
@@ -55,6 +61,7 @@ class WHIRL_API Registry {
   /// Register with the whole registration record (its key, description and schema set; kind
   /// and source are filled in here).
   template <class I> void add(Info<I> info, Factory<I> make) {
+    checkKey(InterfaceKind<I>::name, info.key);
     auto& t = table<I>();
     if (t.entries.count(info.key)) {
       throw PluginError("duplicate " + std::string(InterfaceKind<I>::name) + " key '" + info.key + "' (from " +
@@ -69,14 +76,26 @@ class WHIRL_API Registry {
   /// Create the implementation `key` of I from raw parameters (validated, converted to SI
   /// with `units`). `typed` values (SI) replace or add parameters after validation (values a
   /// caller computed, e.g. a bearing's static load). Unknown key: InputError listing the valid keys.
+  /// An implementation a plugin file registered is returned guarded (whirl/plugin/Guard.hpp):
+  /// its factory and every later call are run in a handler naming the plugin, its file and
+  /// `object` (what the kernel calls it in messages, e.g. "bearing left"; "" = `context`).
   template <class I>
   std::unique_ptr<I> make(const std::string& key, const RawParams& raw, const Units& units, const std::string& context,
-                          const std::map<std::string, ParamSet::Value>& typed = {}) const {
+                          const std::map<std::string, ParamSet::Value>& typed = {}, const std::string& object = {}) const {
     const auto& entry = find<I>(key, context);
     ParamSet params = entry.info.schema.validate(raw, units, context + " (" + InterfaceKind<I>::name + " '" + key + "')");
     for (const auto& [name, value] : typed) params.set(name, value);
-    return entry.make(params);
+    if (entry.info.source == kBuiltIn) return entry.make(params);
+    PluginSite site{InterfaceKind<I>::name, key, entry.info.source, object, context};
+    std::unique_ptr<I> made = guard::call([&] { return entry.make(params); }, [&] {
+      return (context.empty() ? std::string() : context + ": ") + site.plugin();
+    });
+    return guardPlugin(std::move(made), std::move(site));
   }
+
+  /// True if `key` may be registered: one or more of a-z, 0-9 and '_', starting with a letter,
+  /// at most 64 characters (it is written in model and study files and in file names).
+  static bool validKey(const std::string& key);
 
   /// Registration record of one key (InputError if unknown).
   template <class I> const Info<I>& info(const std::string& key) const { return find<I>(key, "").info; }
@@ -118,6 +137,8 @@ class WHIRL_API Registry {
   struct TableBase {
     virtual ~TableBase() = default;
     virtual void collect(std::vector<PluginInfo>& out) const = 0;
+    /// Drops every entry registered from `source` (a plugin whose registration failed).
+    virtual void eraseSource(const std::string& source) = 0;
     int rank = 0;
   };
   template <class I> struct TableT final : TableBase {
@@ -125,7 +146,13 @@ class WHIRL_API Registry {
     void collect(std::vector<PluginInfo>& out) const override {
       for (const auto& [k, e] : entries) out.push_back(e.info);
     }
+    void eraseSource(const std::string& source) override {
+      for (auto it = entries.begin(); it != entries.end();) it = it->second.info.source == source ? entries.erase(it) : ++it;
+    }
   };
+
+  /// PluginError naming the plugin file unless validKey(key).
+  void checkKey(const char* kind, const std::string& key) const;
 
   template <class I> TableT<I>& table() {
     auto& slot = tables_[InterfaceKind<I>::name];
@@ -154,7 +181,7 @@ class WHIRL_API Registry {
 
   struct Libraries;                  // Boost.DLL handles; declared FIRST => destroyed LAST
   std::unique_ptr<Libraries> libs_;
-  std::string current_source_ = "(built in)";
+  std::string current_source_ = kBuiltIn;
   std::map<std::string, std::unique_ptr<TableBase>> tables_;  // by kind name
 };
 
