@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 #include "whirl/core/Units.hpp"
+#include "whirl/rotor/Sweep.hpp"
 
 namespace whirl {
 
@@ -166,6 +168,11 @@ std::vector<LateralMode> naturalFrequencies(const RotorModel& model, const Eleme
       const bool exact = no_gyro_stiffening &&
                          system.bearingsConstant({spin, rq.nu_min, sense}, {spin, rq.nu_max, sense});
       LateralFrequencyFunction f(system, spin, sense, exact);
+      checkRootCount(f, grid,
+                     "natural frequencies at " + significant(radPerSecToRpm(spin)) + " rpm, " + name(sense) +
+                         " whirl: the window " + significant(radPerSecToHz(rq.nu_min)) + " .. " +
+                         significant(radPerSecToHz(rq.nu_max)) + " Hz",
+                     "lower the upper bound (f_max_hz) or split the window into frequency_groups_hz");
       const SearchResult r = search.findRoots(f, grid);
       std::ostringstream prefix;
       prefix << radPerSecToRpm(spin) << " rpm " << name(sense) << ": ";
@@ -201,6 +208,10 @@ std::vector<LateralMode> criticalSpeeds(const RotorModel& model, const ElementTr
                      system.bearingsConstant({rq.spin_min, rq.order * rq.spin_min, rq.sense},
                                              {rq.spin_max, rq.order * rq.spin_max, rq.sense});
   OrderLineFunction f(system, rq.order, rq.sense, exact);
+  checkRootCount(f, grid,
+                 "critical speeds (order " + significant(rq.order) + ", " + name(rq.sense) + " whirl): the window " +
+                     significant(radPerSecToRpm(rq.spin_min)) + " .. " + significant(radPerSecToRpm(rq.spin_max)) + " rpm",
+                 "lower the upper bound (rpm_max) or split the window into speed_groups_rpm");
   const SearchResult r = search.findRoots(f, grid);
   collect(stats, r, "critical speeds: ");
   if (stats) stats->evaluations += f.evaluations();

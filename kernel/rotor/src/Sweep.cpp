@@ -6,6 +6,7 @@
 #include "whirl/core/Error.hpp"
 #include "whirl/core/NumberText.hpp"
 #include "whirl/core/Units.hpp"
+#include "whirl/search/EigenStrategy.hpp"
 
 namespace whirl {
 
@@ -76,6 +77,17 @@ SweepGroup parseGroup(const std::string& entry, const std::string& key, const Ax
 }
 
 }  // namespace
+
+void checkRootCount(const CharacteristicFunction& f, const std::vector<double>& grid, const std::string& what,
+                    const std::string& keys) {
+  const auto lo = f.rootsBelow(grid.front()), hi = f.rootsBelow(grid.back());
+  if (!lo || !hi) return;
+  const long n = hi->below - lo->below;
+  if (n <= kMaxRootsPerWindow) return;
+  throw InputError(what + " holds " + std::string(hi->exact ? "" : "at least ") + std::to_string(n) +
+                   " roots by the root count, more than " + std::to_string(kMaxRootsPerWindow) +
+                   ", the most one window is searched for (docs/user-guide.md, \"Limits and input errors\"): " + keys);
+}
 
 void declareSweep(ParamSchema& s, SweepAxis axis, const SweepDefaults& d) {
   const AxisKeys k = keysOf(axis);

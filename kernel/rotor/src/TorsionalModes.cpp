@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/core/NumberText.hpp"
 #include "whirl/core/Units.hpp"
+#include "whirl/rotor/Sweep.hpp"
 
 namespace whirl {
 
@@ -85,6 +87,10 @@ std::vector<TorsionalMode> torsionalFrequencies(const RotorModel& model, const E
   const std::vector<double> grid = makeGrid(rq.nu_min, rq.nu_max, rq.points, rq.spacing);
   const TorsionalSystem system(model, element, rq.nu_max);
   TorsionalFrequencyFunction f(system);
+  checkRootCount(f, grid,
+                 "torsional frequencies: the window " + significant(radPerSecToHz(rq.nu_min)) + " .. " +
+                     significant(radPerSecToHz(rq.nu_max)) + " Hz",
+                 "lower the upper bound (f_max_hz)");
   const SearchResult r = search.findRoots(f, grid);
   std::vector<TorsionalMode> out;
   int number = 0;

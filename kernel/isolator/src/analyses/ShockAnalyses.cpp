@@ -24,6 +24,14 @@ using namespace isolator::analyses;
 
 namespace {
 
+/// Most memory the samples of one shock run may take (histories of every solver, the refined
+/// grid of the extremes, the SRS's input and response samples, the history tables), estimated
+/// in prepare before anything is allocated (docs/user-guide.md, "Limits and input errors").
+constexpr double kMaxShockBytes = 1e9;
+
+/// "1.23 GB" / "456 MB"
+std::string bytesText(double b) { return b >= 1e9 ? significant(b / 1e9, 3) + " GB" : significant(b / 1e6, 3) + " MB"; }
+
 tables::shock::Specs shockSpecs(const std::string& name) {
   const ColumnUnit L = ColumnUnit::of(Quantity::Length), G = ColumnUnit::fixed("G"), s = ColumnUnit::fixed("s");
   tables::shock::Specs sp;
@@ -112,6 +120,9 @@ class Shock final : public Analysis {
   /// The time integrator's history (with progress) and its sampled extremes; `rep` receives
   /// its counters.
   Run integratorRun(const IsolatedMassSystem& iso, Progress& progress, IntegrationReport& rep) const;
+  /// InputError naming the key and the numbers if the samples of this run would take more than
+  /// kMaxShockBytes (estimated from the grids prepare made; nothing is allocated yet).
+  void checkMemory(const IsolatedMassSystem& iso) const;
   /// One line per run: its time and how its extremes were found.
   void costLines(const std::vector<Run>& runs, const IntegrationReport& rep, Results& rec) const;
   /// The largest |integrator - exact| of every kind of channel over the history, relative to
@@ -190,7 +201,67 @@ void Shock::prepare(AnalysisSystem& system, const std::string&) {
     const std::string o = p.given("output_step_s") ? p.origin("output_step_s") : "study: key '" + name_ + ".output_step_s'";
     throw InputError(o + ": more than 5e6 output times; increase the step");
   }
+  checkMemory(iso);
   if (cvode_) iso.integrator();
+}
+
+void Shock::checkMemory(const IsolatedMassSystem& iso) const {
+  const SixDofSystem& sys = iso.system();
+  const double channels = double(sys.channels().size()), t0 = times_.front(), t1 = times_.back();
+  const double outputs = double(times_.size());
+  struct Part {
+    std::string what;
+    double bytes;
+  };
+  std::vector<Part> parts;
+  const double runs = double(int(exact_) + int(cvode_));
+  parts.push_back({"histories: " + significant(runs) + " x " + significant(outputs) + " output times x " +
+                       significant(channels) + " channels x 8 bytes",
+                   runs * outputs * channels * 8.0});
+  if (exact_) {  // the extremes on a grid of 20 samples per period of the highest mode (exactRun)
+    const double step_max = 1.0 / (20.0 * sys.dampedModes().maxRate() / kTwoPi);
+    double coarse = 0.0;
+    for (std::size_t i = 0; i + 1 < times_.size(); ++i) coarse = std::max(coarse, times_[i + 1] - times_[i]);
+    if (coarse > step_max) {
+      const double n = std::ceil((t1 - t0) / step_max) + 1.0;
+      parts.push_back({"extremes: " + significant(n) + " samples (20 per period of the highest mode) x " +
+                           significant(channels) + " channels x 8 bytes",
+                       n * channels * 8.0});
+    }
+  }
+  if (srs_) {  // srsTable: the input sampled, the response on a fine grid (exact) and its 3 axes
+    const double f_max = iso.srs().f_max;
+    const double in_dt = std::min(input_dt_, 1.0 / (10.0 * f_max));
+    const double n_in = std::floor((input_->end() - t0) / in_dt + 1e-9) + 1.0;
+    double n_resp = outputs, per = 3.0 * 8.0;
+    if (exact_) {
+      const double rdt = std::min(1.0 / (10.0 * f_max), times_.size() > 1 ? times_[1] - times_[0] : t1 - t0);
+      n_resp = std::ceil((t1 - t0) / rdt) + 1.0;
+      per = (channels + 3.0) * 8.0;
+    }
+    parts.push_back({"SRS: " + significant(n_resp) + " response samples (10 per period of srs.f_max_hz = " +
+                         significant(f_max) + " Hz) x " + significant(per / 8.0) + " values x 8 bytes, " +
+                         significant(n_in) + " input samples",
+                     n_resp * per + n_in * 8.0});
+  }
+  if (iso.writeHistories())
+    parts.push_back({"history tables: " + significant(runs * outputs) + " rows x 14 cells x " +
+                         std::to_string(sizeof(Cell)) + " bytes",
+                     runs * outputs * 14.0 * double(sizeof(Cell))});
+  double total = 0.0;
+  const Part* largest = &parts.front();
+  for (const Part& part : parts) {
+    total += part.bytes;
+    if (part.bytes > largest->bytes) largest = &part;
+  }
+  if (total <= kMaxShockBytes) return;
+  const ParamSet& p = p_;
+  const std::string key = p.given("end_time_s") ? "end_time_s" : p.given("output_step_s") ? "output_step_s" : "end_time_s";
+  const std::string origin = p.given(key) ? p.origin(key) : "study: key '" + name_ + "." + key + "'";
+  throw InputError(origin + ": " + name_ + " from " + significant(t0) + " to " + significant(t1) + " s would hold about " +
+                   bytesText(total) + " of samples, more than the limit of " + bytesText(kMaxShockBytes) +
+                   " (docs/user-guide.md, \"Limits and input errors\"); the largest part is the " + largest->what +
+                   ": shorten end_time_s, increase output_step_s, lower srs.f_max_hz or set output.histories = false");
 }
 
 Results Shock::run(const AnalysisSystem& system, Progress& progress) const {
@@ -377,8 +448,10 @@ ParamSchema shockSchema(bool pulse) {
     sc.text("acceleration_unit", "G", {"G", "m/s^2", "in/s^2"}, "unit of the file's acceleration column");
     sc.real("scale", 1.0, Quantity::Dimensionless, "multiplier applied to the acceleration column");
   }
-  sc.real("end_time_s", std::nullopt, Quantity::Time, "end of the analysis [s] (default: input end + 10 periods of mode 1)");
-  sc.real("output_step_s", std::nullopt, Quantity::Time, "time step of the recorded histories [s]", 1e-12);
+  sc.real("end_time_s", std::nullopt, Quantity::Time,
+          "end of the analysis [s] (default: input end + 10 periods of mode 1; the run's samples must fit in 1 GB)");
+  sc.real("output_step_s", std::nullopt, Quantity::Time,
+          "time step of the recorded histories [s] (at most 5e6 output times; the run's samples must fit in 1 GB)", 1e-12);
   sc.text("solver", "both", {"exact", "cvode", "both"}, "exact modal solution, the time integrator, or both (cross-check)");
   sc.boolean("srs", true, "shock response spectra of the input and of the CG response");
   return sc;

@@ -23,6 +23,18 @@ namespace whirl {
 /// (docs/user-guide.md, "Limits and input errors").
 inline constexpr double kMaxWindowHz = 1e7;
 inline constexpr double kMaxWindowRpm = 1e7;
+/// Most roots (modes, critical speeds) one window of a lateral search may hold: a window whose
+/// independent root count (Sturm / Wittrick-Williams) exceeds it is refused before the search,
+/// with the count (a window of 504 critical speeds took 160 s). Split the window into groups.
+inline constexpr long kMaxRootsPerWindow = 200;
+
+class CharacteristicFunction;
+
+/// InputError before a search if the root count of f (a lower bound where it is not exact)
+/// finds more than kMaxRootsPerWindow roots in the window of `grid`; `what` names the search
+/// and the window, `keys` what to change. Nothing if f has no count.
+WHIRL_API void checkRootCount(const CharacteristicFunction& f, const std::vector<double>& grid, const std::string& what,
+                              const std::string& keys);
 
 struct SweepGroup {
   double lo = 0.0, hi = 0.0;  ///< SI (rad/s)
