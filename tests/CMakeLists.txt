@@ -85,6 +85,9 @@ target_link_libraries(test_study_report PRIVATE whirl_app)
 whirl_add_test(test_hostile_input cli/test_hostile_input.cpp)
 target_link_libraries(test_hostile_input PRIVATE whirl_app)
 
+# issue 17: roots per window, shock memory, the bundled bearings' parameter ranges
+whirl_add_test(test_resource_limits cli/test_resource_limits.cpp)
+target_link_libraries(test_resource_limits PRIVATE whirl_app)
 
 if(WHIRL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

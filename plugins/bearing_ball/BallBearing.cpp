@@ -301,18 +301,18 @@ TabulatedBallBearing::TabulatedBallBearing(const std::string& file, tables::Outs
 void register_into(Registry& registry) {
   ParamSchema s;
   s.integer("balls", 0, "number of balls Z (>= 3; leave 0 with stiffness_table)", 0, 1000);
-  s.real("ball_diameter", std::nullopt, Quantity::Length, "ball diameter D", 0.0);
-  s.real("pitch_diameter", std::nullopt, Quantity::Length, "pitch diameter d_m", 0.0);
+  s.real("ball_diameter", std::nullopt, Quantity::Length, "ball diameter D", 1e-4, 1.0);
+  s.real("pitch_diameter", std::nullopt, Quantity::Length, "pitch diameter d_m", 1e-3, 10.0);
   s.real("inner_conformity", 0.52, Quantity::Dimensionless, "[-] inner groove radius / ball diameter f_i", 0.5, 1.0);
   s.real("outer_conformity", 0.52, Quantity::Dimensionless, "[-] outer groove radius / ball diameter f_o", 0.5, 1.0);
   s.real("contact_angle_deg", 0.0, Quantity::Dimensionless,
          "[deg] free contact angle of an angular-contact bearing (0: deep groove)", 0.0, 60.0);
-  s.real("diametral_clearance", 0.0, Quantity::Length, "diametral clearance P_d of a deep-groove bearing", 0.0);
-  s.real("axial_preload", 0.0, Quantity::Force, "axial preload F_a on the inner ring", 0.0);
-  s.real("radial_load", 0.0, Quantity::Force, "static radial load F_r along +x", 0.0);
-  s.real("elastic_modulus", 2.08e11, Quantity::Modulus, "Young's modulus of balls and rings (default bearing steel)", 0.0);
+  s.real("diametral_clearance", 0.0, Quantity::Length, "diametral clearance P_d of a deep-groove bearing", 0.0, 0.01);
+  s.real("axial_preload", 0.0, Quantity::Force, "axial preload F_a on the inner ring", 0.0, 1e8);
+  s.real("radial_load", 0.0, Quantity::Force, "static radial load F_r along +x", 0.0, 1e8);
+  s.real("elastic_modulus", 2.08e11, Quantity::Modulus, "Young's modulus of balls and rings (default bearing steel)", 1e9, 1e13);
   s.real("poisson", 0.3, Quantity::Dimensionless, "[-] Poisson's ratio of balls and rings", 0.0, 0.5);
-  s.real("ball_density", 7850.0, Quantity::Density, "ball material density (centrifugal force)", 0.0);
+  s.real("ball_density", 7850.0, Quantity::Density, "ball material density (centrifugal force; 0: none)", 0.0, 1e5);
   s.text("axial_constraint", "constant_force", {"constant_force", "fixed"},
          "constant_force: spring preload, the axial load stays F_a; fixed: the axial position set at standstill is kept");
   s.boolean("tilt_stiffness", false, "also return the Hertzian tilt (angular) stiffness");

@@ -16,13 +16,24 @@ namespace {
 
 std::string fmt(double v) { return significant(v, 6); }
 
+// Physical ranges (SI) of the journal, declared with the keys so that one error names the file,
+// line, key, value and range (docs/bearings.md): a journal of 0.1 mm .. 10 m, a film from a gas
+// (1e-7 Pa*s) to a heavy oil or grease (100 Pa*s), a radial clearance of 10 nm .. 0.1 m.
+constexpr double kMinLengthOverDiameter = 0.01, kMaxLengthOverDiameter = 10.0;
+
 void declareJournal(ParamSchema& s) {
-  s.real("diameter", std::nullopt, Quantity::Length, "journal (bore) diameter D", 0.0);
-  s.real("length", std::nullopt, Quantity::Length, "bearing length L", 0.0);
-  s.real("clearance", std::nullopt, Quantity::Length, "radial clearance C", 0.0);
-  s.real("viscosity", std::nullopt, Quantity::Viscosity, "lubricant dynamic viscosity mu", 0.0);
+  s.real("diameter", std::nullopt, Quantity::Length, "journal (bore) diameter D", 1e-4, 10.0);
+  s.real("length", std::nullopt, Quantity::Length, "bearing length L (L/D in [0.01, 10])", 1e-6, 100.0);
+  s.real("clearance", std::nullopt, Quantity::Length, "radial clearance C (smaller than the radius)", 1e-8, 0.1);
+  s.real("viscosity", std::nullopt, Quantity::Viscosity, "lubricant dynamic viscosity mu", 1e-7, 100.0);
   s.real(kStaticLoadParameter, std::nullopt, Quantity::Force,
-         "static bearing load W along +x (omitted or \"auto\": from the rotor's static load distribution)", 0.0);
+         "static bearing load W along +x (omitted or \"auto\": from the rotor's static load distribution)", 1e-6, 1e9);
+}
+
+/// "ORIGIN: " of a given parameter (the file and line it was read from), "" otherwise.
+std::string placed(const ParamSet& p, const char* name) {
+  const std::string o = p.origin(name);
+  return o.empty() ? o : o + ": ";
 }
 
 }  // namespace
@@ -44,7 +55,12 @@ JournalData journalData(const ParamSet& p, const std::string& key) {
   j.static_load = need(kStaticLoadParameter,
                        "static bearing load, a force; whirl run fills it from the static load distribution");
   if (!(j.clearance < 0.5 * j.diameter))
-    throw InputError("bearing '" + key + "': clearance " + fmt(j.clearance) + " m is not smaller than the radius");
+    throw InputError(placed(p, "clearance") + "bearing '" + key + "': clearance " + fmt(j.clearance) +
+                     " m is not smaller than the radius " + fmt(0.5 * j.diameter) + " m");
+  const double ld = j.length / j.diameter;
+  if (!(ld >= kMinLengthOverDiameter && ld <= kMaxLengthOverDiameter))
+    throw InputError(placed(p, "length") + "bearing '" + key + "': L/D = length / diameter = " + fmt(ld) +
+                     " is out of range; valid: [" + fmt(kMinLengthOverDiameter) + ", " + fmt(kMaxLengthOverDiameter) + "]");
   return j;
 }
 

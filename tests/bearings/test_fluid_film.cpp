@@ -445,7 +445,7 @@ TEST(FluidFilmBearings, DimensionalCoefficientsAndBadInput) {
   EXPECT_LT(relMax(c.B, r.B), 5e-3);
   // bad input
   EXPECT_NE(message([] { test::registry().make<BearingImpedance>("short_bearing", journal("-0.001"), Units(UnitSystem::US), "t"); })
-                .find("parameter 'clearance' = '-0.001' is out of range; valid: [0, inf] in"),
+                .find("parameter 'clearance' = '-0.001' is out of range; valid: [3.937007874e-07, 3.937007874] in"),
             std::string::npos);
   EXPECT_NE(message([] {
               auto p = journal();
