@@ -144,9 +144,44 @@ TEST(FaultySearchCli, BearingErrorPassesThroughTheSearchUnchanged) {
   EXPECT_EQ(r.err.find("plugin "), r.err.rfind("plugin ")) << "named twice: " << r.err;
 }
 
+TEST(FaultyDampedCli, ThrowIntNamesTheDampedSearchAndItsWindow) {
+  const std::string actions = "[[action]]\nstation = 1\ncapability = [\"force\"]\n[[action]]\nstation = 5\ncapability = [\"force\"]\n";
+  const test::CliRun r = run("damped", model("linear", "k = 1e7\nb = 500\n") + actions,
+                             "[damped_search]\nmethod = fault_damped_throw_int\n[analysis]\nrun = damped_modes\n"
+                             "[damped_modes]\nspeeds_rpm = 0\nwindows_hz = 10, 400\ncross_check = false\n");
+  expectOneError(r, {"plugin fault_damped_throw_int (" + kFaultySo + ")", "in findModes, ν = 10 Hz .. 400 Hz",
+                     "threw a non-standard exception of type int"});
+}
+
+TEST(FaultyIntegratorCli, BadAllocNamesTheIntegratorAndTheTimes) {
+  const fs::path dir = scratch() / "integrator";
+  fs::create_directories(dir);
+  std::ofstream(dir / "study.ini") << "[analysis]\nrun = half_sine\n[half_sine]\nsolver = cvode\n[integrator]\n"
+                                       "method = fault_integrator_bad_alloc\n";
+  const test::CliRun r = test::runWhirl("run " + std::string(WHIRL_SOURCE_DIR) + "/models/irvine_appendix_a/model.toml -c " +
+                                            (dir / "study.ini").string() + " -o " + (dir / "out").string() +
+                                            " --plugin-dir " + kFaulty,
+                                        dir);
+  expectOneError(r, {"plugin fault_integrator_bad_alloc (" + kFaultySo + ") (study [integrator]) in integrate from t = 0 s to 1.5 s",
+                     "threw std::bad_alloc: std::bad_alloc"});
+}
+
 TEST(FaultyAnalysisCli, ThrowIntInRunNamesTheAnalysis) {
   const test::CliRun r = run("analysis", model("linear", "k = 1e7\n"), "[analysis]\nrun = fault_analysis_throw_int\n");
   expectOneError(r, {"plugin fault_analysis_throw_int (" + kFaultySo + ") in analysis fault_analysis_throw_int (run)",
+                     "threw a non-standard exception of type int"});
+}
+
+// The figure code of an analysis from a plugin file is guarded too (whirl run --figures).
+TEST(FaultyAnalysisCli, ThrowIntInTheFiguresNamesTheAnalysis) {
+  const fs::path dir = scratch() / "figures";
+  fs::create_directories(dir);
+  std::ofstream(dir / "model.toml") << model("linear", "k = 1e7\n");
+  std::ofstream(dir / "study.ini") << "[analysis]\nrun = fault_figures_throw_int\n";
+  const test::CliRun r = test::runWhirl("run " + (dir / "model.toml").string() + " -c " + (dir / "study.ini").string() +
+                                            " -o " + (dir / "out").string() + " --figures --plugin-dir " + kFaulty,
+                                        dir);
+  expectOneError(r, {"plugin fault_figures_throw_int (" + kFaultySo + ") in the figures of analysis fault_figures_throw_int",
                      "threw a non-standard exception of type int"});
 }
 

@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "whirl/core/Error.hpp"
+#include "whirl/plugin/Guard.hpp"
+#include "whirl/plugin/Registry.hpp"
 #include "whirl/io/ModelReader.hpp"
 #include "whirl/study/compare/Compare.hpp"
 
@@ -52,9 +54,16 @@ std::vector<Figure> allFigures(const Registry& registry, const FigureInput& in) 
     }
   }
   std::vector<Figure> out;
-  for (const AnalysisInfo* a : order)
-    if (a->figures)
-      for (auto& f : a->figures(in)) out.push_back(std::move(f));
+  for (const AnalysisInfo* a : order) {
+    if (!a->figures) continue;
+    // an analysis from a plugin file: its figure code is guarded like its calls (whirl/plugin/Guard.hpp)
+    std::vector<Figure> made =
+        a->source == Registry::kBuiltIn
+            ? a->figures(in)
+            : guard::call([&] { return a->figures(in); },
+                          [&] { return "plugin " + a->key + " (" + a->source + ") in the figures of analysis " + a->key; });
+    for (auto& f : made) out.push_back(std::move(f));
+  }
   for (auto& f : compare::compareFigures(in)) out.push_back(std::move(f));
   return out;
 }
