@@ -8,7 +8,9 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <typeinfo>
 
@@ -114,13 +116,45 @@ std::string placeOf(const PluginSite& s) {
   return s.plugin() + (s.context.empty() ? "" : " (" + s.context + ")");
 }
 
-/// True if every value of a fixed-size array is finite: a few multiply-adds, no branch per entry
-/// (inf * 0 and nan * 0 are nan; finite * 0 is +-0).
-template <int N> bool allFinite(const double* v) {
-  double z = 0.0;
-  for (int i = 0; i < N; ++i) z += v[i] * 0.0;
-  return z == 0.0;
+// The value checks of the hot calls (a bearing's 16 coefficients, a 4x4 transfer matrix) on
+// pairs of doubles (GCC/Clang vector extension: SSE2 on x86-64): x - x is 0 for a finite x and
+// nan for inf or nan, and a sum keeps a nan, so one subtraction and one addition per pair and a
+// single branch at the end (some 25 instructions for 16 values, against some 65 for the scalar
+// loop of comparisons).
+using Pair = double __attribute__((vector_size(16)));
+using PairMask = long long __attribute__((vector_size(16)));
+
+/// The sum over the N (a power of two >= 2) values at v of x - x, pairwise (a tree: no long
+/// chain of dependent additions): +-0 if every value is finite, nan otherwise.
+template <int N> Pair finiteSum(const double* v) {
+  static_assert(N >= 2 && (N & (N - 1)) == 0, "values are checked in pairs, a power of two");
+  Pair d[N / 2];
+  for (int i = 0; i < N / 2; ++i) {
+    Pair x;
+    std::memcpy(&x, v + 2 * i, sizeof x);
+    d[i] = x - x;
+  }
+  for (int w = N / 2; w > 1; w /= 2)
+    for (int i = 0; i < w / 2; ++i) d[i] = d[2 * i] + d[2 * i + 1];
+  return d[0];
 }
+
+/// Sets lanes of `bad` for the non-zero values among the N (even) values at v.
+template <int N> void markNonZero(const double* v, PairMask& bad) {
+  static_assert(N % 2 == 0, "values are checked in pairs");
+  const Pair zero = {0.0, 0.0};
+  for (int i = 0; i < N; i += 2) {
+    Pair x;
+    std::memcpy(&x, v + i, sizeof x);
+    bad |= x != zero;
+  }
+}
+
+inline bool clear(const PairMask& bad) { return (bad[0] | bad[1]) == 0; }
+inline bool finite(const Pair& sum) { return sum[0] + sum[1] == 0.0; }
+
+/// True if every one of the N values at v is finite.
+template <int N> bool allFinite(const double* v) { return finite(finiteSum<N>(v)); }
 
 /// Name of entry (row r, column c) of a 2x2 block: "xy" = row x, column y.
 std::string entryName(int r, int c) { return std::string(1, "xy"[r]) + "xy"[c]; }
@@ -135,9 +169,20 @@ class GuardedBearing final : public BearingImpedance {
 
   BearingCoefficients coefficients(double spin, double nu) const override {
     BearingCoefficients c = guard::call([&] { return impl_->coefficients(spin, nu); }, [&] { return at(spin, nu); });
-    const bool finite = allFinite<4>(c.K.data()) && allFinite<4>(c.B.data()) && allFinite<4>(c.K_angular.data()) &&
-                        allFinite<4>(c.B_angular.data());
-    if (!finite || (!angular_ && !(c.K_angular.isZero(0.0) && c.B_angular.isZero(0.0)))) reject(c, spin, nu);
+    // one check of the whole struct (4 fixed 2x2 blocks), the angular ones also zero unless declared
+    // the angular blocks of a bearing without them must be zero, which implies finite
+    Pair sum = finiteSum<4>(c.K.data()) + finiteSum<4>(c.B.data());
+    bool ok;
+    if (angular_) {
+      sum += finiteSum<4>(c.K_angular.data()) + finiteSum<4>(c.B_angular.data());
+      ok = finite(sum);
+    } else {
+      PairMask nonzero = {0, 0};
+      markNonZero<4>(c.K_angular.data(), nonzero);
+      markNonZero<4>(c.B_angular.data(), nonzero);
+      ok = finite(sum) & clear(nonzero);
+    }
+    if (!ok) reject(c, spin, nu);
     return c;
   }
 
@@ -200,7 +245,8 @@ class GuardedElement final : public ElementTransfer {
   EndInertia endInertia(const SegmentSection& s) const override {
     const EndInertia e = guard::call([&] { return impl_->endInertia(s); }, [&] { return in("endInertia", s); });
     const double v[3] = {e.mass, e.transverse, e.polar};
-    if (!allFinite<3>(v)) nonFinite(in("endInertia", s), "end inertia (mass, transverse, polar)", v, 3);
+    if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+      nonFinite(in("endInertia", s), "end inertia (mass, transverse, polar)", v, 3);
     return e;
   }
 
