@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <sstream>
 
 #include "CliSupport.hpp"
 #include "whirl/core/Error.hpp"
@@ -59,8 +60,15 @@ test::CliRun run(const std::string& name, const std::string& model_text, const s
                         dir);
 }
 
-/// Exit code 1, one line on stderr, containing every part of `parts` and matching `pattern`.
-void expectOneError(const test::CliRun& r, const std::vector<std::string>& parts, const std::string& pattern = "") {
+/// Exit code 1, one error line on stderr (besides "whirl: note:" lines of study overrides),
+/// containing every part of `parts` and matching `pattern`.
+void expectOneError(const test::CliRun& raw, const std::vector<std::string>& parts, const std::string& pattern = "") {
+  test::CliRun r = raw;
+  std::string kept;
+  std::istringstream lines(raw.err);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("whirl: note: ", 0) != 0) kept += line + "\n";
+  r.err = kept;
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(r.err.rfind("whirl: error: ", 0), 0u) << r.err;
