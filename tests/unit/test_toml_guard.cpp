@@ -56,6 +56,28 @@ TEST(TomlGuard, RefusesATableHeaderThatCannotStartAKey) {
   }
 }
 
+// Found by fuzz_model and fuzz_isolator: a closer of the other kind, a time without its digit.
+TEST(TomlGuard, RefusesMismatchedClosersAndATimeWithoutItsDigit) {
+  for (const std::string value : {"[}", "[1, }", "[44.9, }]", "{a = 1]", "[[1, 2}]"}) {
+    const std::string e = errorOf(kModel + "a = " + value + "\n");
+    EXPECT_NE(e.find("guard.toml:12: a '"), std::string::npos) << value << ": " << e;
+    EXPECT_NE(e.find("closes a"), std::string::npos) << value << ": " << e;
+  }
+  for (const std::string value : {"1989-05-27Tn2:00Z", "1989-05-27t", "1989-05-27T"}) {
+    const std::string e = errorOf(kModel + "a = " + value + "\n");
+    EXPECT_NE(e.find("guard.toml:12: a date-time whose time does not start with a digit"), std::string::npos)
+        << value << ": " << e;
+  }
+  // valid dates, times, nested arrays and inline tables pass the guard (toml++ reads them; the
+  // model reader then refuses the unknown key, which is not a guard message)
+  for (const std::string value : {"1979-05-27T07:32:00Z", "1979-05-27t07:32:00", "1979-05-27", "[[1], {b = [2]}]",
+                                  "{c = {d = [1, [2]]}}"}) {
+    const std::string e = errorOf(kModel + "[extra]\na = " + value + "\n");
+    EXPECT_EQ(e.find("closes a"), std::string::npos) << value << ": " << e;
+    EXPECT_EQ(e.find("date-time"), std::string::npos) << value << ": " << e;
+  }
+}
+
 TEST(TomlGuard, RefusesANonAsciiCharacterAfterAValue) {
   const std::string e = errorOf("a = 1\xc3\xa9\n");  // a = 1é
   EXPECT_NE(e.find("guard.toml:1: a non-ASCII character outside a string or comment"), std::string::npos) << e;

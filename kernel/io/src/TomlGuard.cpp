@@ -49,9 +49,16 @@ class Guard {
       } else if (c == '\n') {
         newline();
       } else {
-        if (c == '[' && line_start_ && depth_ == 0) header();
-        if (c == '[' || c == '{') ++depth_;
-        if ((c == ']' || c == '}') && depth_ > 0) --depth_;
+        if (c == '[' && line_start_ && open_.empty()) header();
+        if (c == '[' || c == '{') open_.push_back(c);
+        if ((c == ']' || c == '}') && !open_.empty()) {
+          // a closer of the other kind ("[}", "[1, }", "{]"): toml++ assumes it never starts a value
+          if ((c == '}') != (open_.back() == '{'))
+            fail(std::string("a '") + c + "' closes a '" + open_.back() + "'");
+          open_.pop_back();
+        }
+        if ((c == 'T' || c == 't') && dateBefore() && !(i_ + 1 < t_.size() && t_[i_ + 1] >= '0' && t_[i_ + 1] <= '9'))
+          fail("a date-time whose time does not start with a digit after the 'T' (valid: 1979-05-27T07:32:00)");
         if (c != ' ' && c != '\t' && c != '\r') line_start_ = false;
         ++i_;
       }
@@ -74,6 +81,16 @@ class Guard {
     if (!key)
       fail("a table header must start with a key (letters, digits, '_', '-' or a quoted key), not " +
            (first == '\n' || first == '\r' ? std::string("the end of the line") : "'" + std::string(1, first) + "'"));
+  }
+  /// True if the 10 characters before i_ are a date YYYY-MM-DD.
+  bool dateBefore() const {
+    if (i_ < 10) return false;
+    for (std::size_t k = 0; k < 10; ++k) {
+      const char d = t_[i_ - 10 + k];
+      const bool dash = k == 4 || k == 7;
+      if (dash ? d != '-' : !(d >= '0' && d <= '9')) return false;
+    }
+    return true;
   }
   void newline() {
     ++line_;
@@ -140,7 +157,7 @@ class Guard {
   const std::string& name_;
   std::size_t i_ = 0;
   long line_ = 1;
-  int depth_ = 0;  // open [ and { of values (an array or inline table may span lines)
+  std::string open_;  // open [ and { (an array or inline table may span lines)
   bool line_start_ = true;
 };
 

@@ -11,6 +11,9 @@
 /// - a table header that opens with three brackets (`[[[`) or whose first character after `[`
 ///   or `[[` (and blanks) cannot start a key (`[{`, `[=`, `[`), which violate an assumption of
 ///   parse_key (an assertion in debug builds, undefined behaviour otherwise; found by fuzzing);
+/// - a closing bracket of the other kind (`[}`, `[1, }`, `{]`), and a date-time whose time does
+///   not start with a digit after the `T` (`1989-05-27Tn2:00Z`): both violate assumptions of
+///   parse_value and parse_time (found by fuzzing);
 /// - malformed UTF-8 (overlong forms, surrogates, truncated sequences), which TOML forbids.
 /// The guard can be removed once the oldest toml++ Whirl builds against contains PR 305 and
 /// handles `[[[` (checked by tests/unit/test_toml_guard.cpp under UBSan: remove the guard call
