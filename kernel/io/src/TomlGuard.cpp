@@ -40,12 +40,14 @@ class Guard {
       if (std::uint8_t(c) >= 0x80) fail("a non-ASCII character outside a string or comment");
       if (c == '#') {
         comment();
-      } else if (c == '"') {
-        if (t_.compare(i_, 3, "\"\"\"") == 0) multiLine('"');
-        else singleLine('"');
-      } else if (c == '\'') {
-        if (t_.compare(i_, 3, "'''") == 0) multiLine('\'');
-        else singleLine('\'');
+      } else if (c == '"' || c == '\'') {
+        // a string starts a key or a value, so it follows one of these (or a new line); a quote
+        // glued to other text ("a = 1'") is no string, and toml++ misreads what follows it
+        if (last_ != '\n' && last_ != '=' && last_ != '[' && last_ != ',' && last_ != '{' && last_ != '.')
+          fail(std::string("a quote after '") + last_ + "' (a string must start a key or a value)");
+        if (t_.compare(i_, 3, std::string(3, c)) == 0) multiLine(c);
+        else singleLine(c);
+        last_ = c;
       } else if (c == '\n') {
         newline();
       } else {
@@ -59,7 +61,12 @@ class Guard {
         }
         if ((c == 'T' || c == 't') && dateBefore() && !(i_ + 1 < t_.size() && t_[i_ + 1] >= '0' && t_[i_ + 1] <= '9'))
           fail("a date-time whose time does not start with a digit after the 'T' (valid: 1979-05-27T07:32:00)");
-        if (c != ' ' && c != '\t' && c != '\r') line_start_ = false;
+        if (c == '-' && datePrefix() && !dateAfter())
+          fail("a value that starts like a date but is not one (valid: YYYY-MM-DD, e.g. 1979-05-27)");
+        if (c != ' ' && c != '\t' && c != '\r') {
+          line_start_ = false;
+          last_ = c;
+        }
         ++i_;
       }
     }
@@ -82,6 +89,22 @@ class Guard {
       fail("a table header must start with a key (letters, digits, '_', '-' or a quoted key), not " +
            (first == '\n' || first == '\r' ? std::string("the end of the line") : "'" + std::string(1, first) + "'"));
   }
+  static bool digit(char d) { return d >= '0' && d <= '9'; }
+  /// True if the '-' at i_ follows exactly four digits that begin a value (after '=', '[' or ','
+  /// and blanks): the start of a date.
+  bool datePrefix() const {
+    if (i_ < 4) return false;
+    for (std::size_t k = 1; k <= 4; ++k)
+      if (!digit(t_[i_ - k])) return false;
+    std::size_t k = i_ - 4;
+    while (k > 0 && (t_[k - 1] == ' ' || t_[k - 1] == '\t')) --k;
+    return k > 0 && (t_[k - 1] == '=' || t_[k - 1] == '[' || t_[k - 1] == ',');
+  }
+  /// True if "-MM-DD" follows at i_.
+  bool dateAfter() const {
+    return i_ + 5 < t_.size() && digit(t_[i_ + 1]) && digit(t_[i_ + 2]) && t_[i_ + 3] == '-' && digit(t_[i_ + 4]) &&
+           digit(t_[i_ + 5]);
+  }
   /// True if the 10 characters before i_ are a date YYYY-MM-DD.
   bool dateBefore() const {
     if (i_ < 10) return false;
@@ -93,6 +116,7 @@ class Guard {
     return true;
   }
   void newline() {
+    last_ = '\n';
     ++line_;
     ++i_;
     line_start_ = true;
@@ -158,6 +182,7 @@ class Guard {
   std::size_t i_ = 0;
   long line_ = 1;
   std::string open_;  // open [ and { (an array or inline table may span lines)
+  char last_ = '\n';  // the last character outside strings and comments that is not blank
   bool line_start_ = true;
 };
 
