@@ -20,6 +20,10 @@ option(WHIRL_WERROR "Treat compiler warnings as errors" OFF)
 option(WHIRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WHIRL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WHIRL_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# The libFuzzer build (scripts/fuzz.sh, tests/fuzz/README.md): clang only, the four kernel
+# libraries the readers need (sdk, rotor, isolator, io) as static libraries and the fuzz
+# targets; no plugins, app, tests or benchmarks.
+option(WHIRL_FUZZ "Build only the readers' libFuzzer targets (clang; tests/fuzz)" OFF)
 
 include(GNUInstallDirs)
 set(WHIRL_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/whirl/plugins")
@@ -29,8 +33,12 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
+if(WHIRL_FUZZ)
+  include(tests/fuzz/FuzzBuild.cmake)
+  return()
+endif()
+find_package(tomlplusplus REQUIRED)
 
 add_library(whirl_warnings INTERFACE)
 target_compile_options(whirl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

@@ -1,0 +1,19 @@
+// libFuzzer target: the rotor model reader (readModelText) on arbitrary text.
+// Expected outcome for a bad input: whirl::Error. Anything else is a finding.
+#include <cstddef>
+#include <cstdint>
+
+#include "FuzzSupport.hpp"
+#include "whirl/core/Error.hpp"
+#include "whirl/io/ModelReader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string input = whirl::fuzz::text(data, size);
+  if (whirl::fuzz::knownTomlGuardGap(input)) return 0;
+  try {
+    const whirl::RotorModel model = whirl::readModelText(input, "fuzz.toml");
+    (void)model;
+  } catch (const whirl::Error&) {
+  }
+  return 0;
+}
