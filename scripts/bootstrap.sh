@@ -4,7 +4,9 @@
 set -euo pipefail
 packages=(g++ make cmake libeigen3-dev libboost-dev libboost-program-options-dev libsundials-dev
           libgtest-dev libgmock-dev libtomlplusplus-dev libbenchmark-dev gnuplot-nox
-          nlohmann-json3-dev libspectra-dev chromium)
+          nlohmann-json3-dev libspectra-dev chromium
+          clang libclang-rt-14-dev)  # the fuzz targets: clang++ -fsanitize=fuzzer (libclang-rt-14-dev
+                                     # holds libclang_rt.fuzzer; clang-14 only recommends it)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -22,7 +22,8 @@ whirl_add_test(test_kernel
   unit/test_spline.cpp
   unit/test_csv_reader.cpp
   unit/test_model_reader.cpp
-  unit/test_toml_guard.cpp)
+  unit/test_toml_guard.cpp
+  unit/test_fuzz_regressions.cpp)
 
 whirl_add_test(test_numerics
   plugins/test_euler_beam.cpp

@@ -3,7 +3,8 @@
 whirl_add_test(test_decks
   test_card_fields.cpp
   test_deck_reader.cpp
-  test_deck_round_trip.cpp)
+  test_deck_round_trip.cpp
+  test_deck_fuzz_regressions.cpp)
 target_link_libraries(test_decks PRIVATE whirl_app)
 target_include_directories(test_decks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 

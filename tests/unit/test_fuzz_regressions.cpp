@@ -1,0 +1,45 @@
+// Regression tests of the inputs the libFuzzer targets found (tests/fuzz/, docs/validation.md,
+// "Fuzzing"): each feeds the saved input to the reader and expects the one InputError the
+// reader promises. A test is DISABLED_ while its fix is pending in a file this change does not
+// own; its comment says where the fix belongs.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "whirl/core/Error.hpp"
+#include "whirl/io/ModelReader.hpp"
+
+using namespace whirl;
+
+namespace {
+
+/// The InputError message readModelText gives for `text`, "(reads)" if it reads, or the
+/// type of anything else it throws.
+std::string errorOf(const std::string& text) {
+  try {
+    readModelText(text, "fuzz.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not an InputError: ") + e.what();
+  }
+  return "(reads)";
+}
+
+}  // namespace
+
+// fuzz_model, first run (2026-12-20): "[{" reaches toml++ 3.3.0's parse_key with a character
+// that can start no key, violating its assumption `is_bare_key_character(*cp) ||
+// is_string_delimiter(*cp)` (an assert failure with assertions on, undefined behaviour under
+// NDEBUG, like the "[[[" TomlGuard.cpp refuses). Any table header whose first non-blank after
+// "[" or "[[" is not A-Za-z0-9_-, a quote or "]" does it. The fix belongs in
+// kernel/io/src/TomlGuard.cpp (refuse such headers before toml++ parses them); until then this
+// test stays disabled, as running it is undefined behaviour (tests/fuzz/FuzzSupport.hpp,
+// knownTomlGuardGap, keeps the fuzz targets past it).
+TEST(FuzzRegression, DISABLED_TableHeaderThatCannotStartAKeyIsRefusedBeforeToml) {
+  for (const std::string header : {"[{", "[{a}]", "[=]", "[.a]", "[#]", "[", "[ {", "[[{", "[[ [a]]", "[[=]]"}) {
+    SCOPED_TRACE(header);
+    const std::string message = errorOf("[model]\nunits = \"si\"\n" + header + "\n");
+    EXPECT_EQ(message.rfind("fuzz.toml:3: ", 0), 0u) << message;
+  }
+}
