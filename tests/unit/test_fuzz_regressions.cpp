@@ -43,3 +43,17 @@ TEST(FuzzRegression, DISABLED_TableHeaderThatCannotStartAKeyIsRefusedBeforeToml)
     EXPECT_EQ(message.rfind("fuzz.toml:3: ", 0), 0u) << message;
   }
 }
+
+// fuzz_model (373,662 executions) and fuzz_isolator (2026-12-20): two more toml++ 3.3.0
+// assumption violations TomlGuard.cpp lets through (assert failures with assertions on,
+// undefined behaviour under NDEBUG): a date-time whose time part does not start with a digit
+// after the 'T' (parse_time: `is_decimal_digit(*cp)`), and an array element that starts with a
+// value terminator '}' (parse_value: `!is_value_terminator(*cp)`). Fix in
+// kernel/io/src/TomlGuard.cpp; disabled until then (running it is undefined behaviour).
+TEST(FuzzRegression, DISABLED_ValuesTomlppMisparsesAreRefusedBeforeToml) {
+  for (const std::string value : {"1989-05-27Tn2:00Z", "[}", "[1, }", "[44.9, }]"}) {
+    SCOPED_TRACE(value);
+    const std::string message = errorOf("[model]\nunits = \"si\"\na = " + value + "\n");
+    EXPECT_EQ(message.rfind("fuzz.toml:3: ", 0), 0u) << message;
+  }
+}
