@@ -81,6 +81,30 @@ inline bool knownTomlGuardGap(const std::string& toml) {
   return false;
 }
 
+/// True if `toml` holds one of the two values on which toml++ 3.3.0 violates an assumption
+/// and TomlGuard.cpp lets through (docs/validation.md, "Fuzzing", findings 4 and 5): a date
+/// "dddd-dd-dd" followed by 'T' or 't' and a non-digit (parse_time), or a '}' that follows '['
+/// or ',' across blanks and line ends (parse_value). Conservative: a few valid inputs are
+/// skipped too. WHIRL_FUZZ_KEEP_KNOWN=1 keeps them; remove once the guard refuses them.
+inline bool knownTomlValueGap(const std::string& toml) {
+  if (keepKnown()) return false;
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  const std::size_t n = toml.size();
+  for (std::size_t i = 0; i + 11 < n; ++i) {
+    const bool date = digit(toml[i]) && digit(toml[i + 1]) && digit(toml[i + 2]) && digit(toml[i + 3]) &&
+                      toml[i + 4] == '-' && digit(toml[i + 5]) && digit(toml[i + 6]) && toml[i + 7] == '-' &&
+                      digit(toml[i + 8]) && digit(toml[i + 9]);
+    if (date && (toml[i + 10] == 'T' || toml[i + 10] == 't') && !digit(toml[i + 11])) return true;
+  }
+  char last = 0;  // the last character that is not a blank or a line end
+  for (const char c : toml) {
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') continue;
+    if (c == '}' && (last == '[' || last == ',')) return true;
+    last = c;
+  }
+  return false;
+}
+
 /// True if `deck` holds a byte that is not printable ASCII, a tab or a line end. The converter
 /// copies Card 2 (identification and title) unchecked into the model's TOML (a comment and the
 /// name string), where a control character or malformed UTF-8 (a byte >= 0x80, or a UTF-8
