@@ -81,7 +81,7 @@ inline bool knownTomlGuardGap(const std::string& toml) {
   return false;
 }
 
-/// True if `toml` holds one of the two values on which toml++ 3.3.0 violates an assumption
+/// True if `toml` holds one of the three values on which toml++ 3.3.0 violates an assumption
 /// and TomlGuard.cpp lets through (docs/validation.md, "Fuzzing", findings 4 and 5): a date
 /// "dddd-dd-dd" followed by 'T' or 't' and a non-digit (parse_time), or a '}' that follows '['
 /// or ',' across blanks and line ends (parse_value). Conservative: a few valid inputs are
@@ -96,6 +96,21 @@ inline bool knownTomlValueGap(const std::string& toml) {
                       digit(toml[i + 8]) && digit(toml[i + 9]);
     if (date && (toml[i + 10] == 'T' || toml[i + 10] == 't') && !digit(toml[i + 11])) return true;
   }
+  // finding 6: a quote inside a bare value (`a = 1'` and a non-ASCII character): TomlGuard.cpp
+  // takes it for the start of a string and lets the non-ASCII character after it through;
+  // toml++'s value scan does not and reaches TOML_UNREACHABLE. Skipped: a quote after a
+  // character that cannot precede a string, in an input with a byte >= 0x80.
+  bool non_ascii = false, inner_quote = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = toml[i];
+    non_ascii = non_ascii || static_cast<unsigned char>(c) >= 0x80;
+    if ((c == '\'' || c == '"') && i > 0) {
+      const char p = toml[i - 1];
+      inner_quote = inner_quote || !(p == ' ' || p == '\t' || p == '\n' || p == '=' || p == '[' || p == ',' ||
+                                     p == '{' || p == '.' || p == '\'' || p == '"');
+    }
+  }
+  if (non_ascii && inner_quote) return true;
   char last = 0;  // the last character that is not a blank or a line end
   for (const char c : toml) {
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') continue;

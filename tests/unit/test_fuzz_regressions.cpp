@@ -57,3 +57,18 @@ TEST(FuzzRegression, DISABLED_ValuesTomlppMisparsesAreRefusedBeforeToml) {
     EXPECT_EQ(message.rfind("fuzz.toml:3: ", 0), 0u) << message;
   }
 }
+
+// fuzz_model (10,179 executions of its second run) and fuzz_isolator (503,910), 2026-12-20: a
+// quote inside a bare value followed by a non-ASCII character (`a = 1'` + U+0422) passes
+// TomlGuard.cpp, which takes the quote for the start of a string, and reaches TOML_UNREACHABLE
+// in is_non_ascii_horizontal_whitespace through toml++'s value scan (UBSan: "execution reached
+// an unreachable program point"): the defect item 7 guards against, by another path. Fix in
+// kernel/io/src/TomlGuard.cpp (a quote opens a string only where a value or key can start);
+// disabled until then (running it is undefined behaviour).
+TEST(FuzzRegression, DISABLED_NonAsciiAfterAQuoteInsideABareValueIsRefused) {
+  for (const std::string value : {"1'\xd0\xa2", "1\"\xd0\xa2", "+y.ha'\xc8\x90lf"}) {
+    SCOPED_TRACE(value);
+    const std::string message = errorOf("[model]\nunits = \"si\"\na = " + value + "\n");
+    EXPECT_EQ(message.rfind("fuzz.toml:3: ", 0), 0u) << message;
+  }
+}
