@@ -81,8 +81,8 @@ inline bool knownTomlGuardGap(const std::string& toml) {
   return false;
 }
 
-/// True if `toml` holds one of the three values on which toml++ 3.3.0 violates an assumption
-/// and TomlGuard.cpp lets through (docs/validation.md, "Fuzzing", findings 4 and 5): a date
+/// True if `toml` holds one of the values on which toml++ 3.3.0 violates an assumption
+/// and TomlGuard.cpp lets through (docs/validation.md, "Fuzzing", findings 4-7): a date
 /// "dddd-dd-dd" followed by 'T' or 't' and a non-digit (parse_time), or a '}' that follows '['
 /// or ',' across blanks and line ends (parse_value). Conservative: a few valid inputs are
 /// skipped too. WHIRL_FUZZ_KEEP_KNOWN=1 keeps them; remove once the guard refuses them.
@@ -90,6 +90,11 @@ inline bool knownTomlValueGap(const std::string& toml) {
   if (keepKnown()) return false;
   auto digit = [](char c) { return c >= '0' && c <= '9'; };
   const std::size_t n = toml.size();
+  for (std::size_t i = 0; i + 9 < n; ++i) {  // finding 7: "dddd-dd-" not followed by two digits
+    const bool prefix = digit(toml[i]) && digit(toml[i + 1]) && digit(toml[i + 2]) && digit(toml[i + 3]) &&
+                        toml[i + 4] == '-' && digit(toml[i + 5]) && digit(toml[i + 6]) && toml[i + 7] == '-';
+    if (prefix && !(digit(toml[i + 8]) && digit(toml[i + 9]))) return true;
+  }
   for (std::size_t i = 0; i + 11 < n; ++i) {
     const bool date = digit(toml[i]) && digit(toml[i + 1]) && digit(toml[i + 2]) && digit(toml[i + 3]) &&
                       toml[i + 4] == '-' && digit(toml[i + 5]) && digit(toml[i + 6]) && toml[i + 7] == '-' &&

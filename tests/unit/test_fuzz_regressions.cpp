@@ -51,7 +51,9 @@ TEST(FuzzRegression, DISABLED_TableHeaderThatCannotStartAKeyIsRefusedBeforeToml)
 // value terminator '}' (parse_value: `!is_value_terminator(*cp)`). Fix in
 // kernel/io/src/TomlGuard.cpp; disabled until then (running it is undefined behaviour).
 TEST(FuzzRegression, DISABLED_ValuesTomlppMisparsesAreRefusedBeforeToml) {
-  for (const std::string value : {"1989-05-27Tn2:00Z", "[}", "[1, }", "[44.9, }]"}) {
+  // third runs (model 361,123 executions, isolator 92,864): "0991-02-=7 0" (a broken date,
+  // then a blank and a digit) reaches the same parse_value assumption by another path
+  for (const std::string value : {"1989-05-27Tn2:00Z", "[}", "[1, }", "[44.9, }]", "0991-02-=7 0"}) {
     SCOPED_TRACE(value);
     const std::string message = errorOf("[model]\nunits = \"si\"\na = " + value + "\n");
     EXPECT_EQ(message.rfind("fuzz.toml:3: ", 0), 0u) << message;
