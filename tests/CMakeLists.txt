@@ -23,7 +23,8 @@ whirl_add_test(test_kernel
   unit/test_csv_reader.cpp
   unit/test_files.cpp
   unit/test_model_reader.cpp
-  unit/test_toml_guard.cpp)
+  unit/test_toml_guard.cpp
+  unit/test_fuzz_regressions.cpp)
 
 whirl_add_test(test_numerics
   plugins/test_euler_beam.cpp
