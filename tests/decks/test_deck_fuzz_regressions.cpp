@@ -1,7 +1,6 @@
 // Regression tests of the decks fuzz_deck found (tests/fuzz/fuzz_deck.cpp, docs/validation.md,
 // "Fuzzing"): a deck the reader and converter accept must give a model that reads back; else
-// the deck must be refused with an InputError naming its card. DISABLED_ while the fix is
-// pending in the deck reader or converter (kernel/io/src/deck/), which this change does not own.
+// the deck must be refused with an InputError naming its card. Fixed in the deck reader and converter.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -40,7 +39,7 @@ void refusedOrReadsBack(const std::string& text, const std::string& card) {
 // ("malformed UTF-8", "unescaped control characters ... prohibited"). Fix: the deck reader
 // refuses such Card 2 text naming the card and column, or the converter escapes it
 // (kernel/io/src/deck/DeckReader.cpp or DeckToWhirl.cpp).
-TEST(DeckFuzzRegression, DISABLED_Card2TextThatIsNotPrintableAsciiConvertsOrIsRefused) {
+TEST(DeckFuzzRegression, Card2TextThatIsNotPrintableAsciiConvertsOrIsRefused) {
   const std::string deck = shipped("critical_speeds.deck");
   for (const auto& [text, first] : std::vector<std::pair<std::string, int>>{
            {"\x01", 20}, {"\x7f", 20}, {"\r", 20}, {std::string(1, '\0'), 20},  // title
@@ -58,7 +57,7 @@ TEST(DeckFuzzRegression, DISABLED_Card2TextThatIsNotPrintableAsciiConvertsOrIsRe
 // mass_outer_diameter, material density and disk weight (docs/validation.md). Fix: the deck
 // reader checks each card value against the range of the model key it becomes, naming the card
 // and columns (kernel/io/src/deck/DeckReader.cpp).
-TEST(DeckFuzzRegression, DISABLED_CardValuesOutsideTheModelRangesAreRefusedWithTheirCard) {
+TEST(DeckFuzzRegression, CardValuesOutsideTheModelRangesAreRefusedWithTheirCard) {
   const std::string deck = shipped("critical_speeds.deck");
   refusedOrReadsBack(edit(deck, 4, 31, "   3.1E-96"), "Card 4");    // D2, stiffness outer diameter
   refusedOrReadsBack(edit(deck, 4, 11, "  1665848."), "Card 4");    // X, segment length

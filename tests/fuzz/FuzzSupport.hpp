@@ -35,11 +35,13 @@ inline std::string scratchFile(const std::string& stem, const std::string& conte
   return path;
 }
 
-/// WHIRL_FUZZ_KEEP_KNOWN=1: the targets do not skip the inputs of known, reported findings.
+/// The targets skip the inputs of the findings below only with WHIRL_FUZZ_SKIP_KNOWN=1: every
+/// one is fixed (TomlGuard.cpp, the deck reader and converter) and has a regression test, so by
+/// default the fuzzers test the fixes too. The filters stay for bisecting an old build.
 inline bool keepKnown() {
   static const bool keep = [] {
-    const char* v = std::getenv("WHIRL_FUZZ_KEEP_KNOWN");
-    return v && std::string(v) == "1";
+    const char* v = std::getenv("WHIRL_FUZZ_SKIP_KNOWN");
+    return !(v && std::string(v) == "1");
   }();
   return keep;
 }
@@ -50,8 +52,8 @@ inline bool keepKnown() {
 /// character that can start no key: not A-Za-z0-9_-, a quote or ']' ("[{", "[=", "[.", "[" at
 /// the end of a line, "[[ ["). Found by fuzz_model on its first run (docs/validation.md,
 /// "Fuzzing"); the TOML targets skip such inputs so that the fuzzer can look past this one
-/// known finding. WHIRL_FUZZ_KEEP_KNOWN=1 in the environment turns the filter off (to
-/// reproduce it). Remove once TomlGuard.cpp refuses these headers.
+/// known finding. WHIRL_FUZZ_SKIP_KNOWN=1 in the environment turns the filter on (fixed since;
+/// by default nothing is skipped). Remove once TomlGuard.cpp refuses these headers.
 inline bool knownTomlGuardGap(const std::string& toml) {
   if (keepKnown()) return false;
   auto blank = [](char c) { return c == ' ' || c == '\t'; };
@@ -85,7 +87,7 @@ inline bool knownTomlGuardGap(const std::string& toml) {
 /// and TomlGuard.cpp lets through (docs/validation.md, "Fuzzing", findings 4-7): a date
 /// "dddd-dd-dd" followed by 'T' or 't' and a non-digit (parse_time), or a '}' that follows '['
 /// or ',' across blanks and line ends (parse_value). Conservative: a few valid inputs are
-/// skipped too. WHIRL_FUZZ_KEEP_KNOWN=1 keeps them; remove once the guard refuses them.
+/// skipped too. WHIRL_FUZZ_SKIP_KNOWN=1 skips them; fixed since; remove once the guard refuses them.
 inline bool knownTomlValueGap(const std::string& toml) {
   if (keepKnown()) return false;
   auto digit = [](char c) { return c >= '0' && c <= '9'; };
@@ -130,7 +132,7 @@ inline bool knownTomlValueGap(const std::string& toml) {
 /// name string), where a control character or malformed UTF-8 (a byte >= 0x80, or a UTF-8
 /// character cut at column 16 or 80) makes the converted model fail to read back. Found by
 /// fuzz_deck on its first run (docs/validation.md, "Fuzzing"); skipped so that the fuzzer can
-/// look past it (WHIRL_FUZZ_KEEP_KNOWN=1 keeps them). Remove once the deck reader or the
+/// look past it (WHIRL_FUZZ_SKIP_KNOWN=1 skips them; fixed since). Remove once the deck reader or the
 /// converter deals with such text.
 inline bool knownDeckTextGap(const std::string& deck) {
   if (keepKnown()) return false;

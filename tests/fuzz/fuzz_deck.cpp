@@ -22,7 +22,7 @@ namespace {
 /// Known finding (docs/validation.md, "Fuzzing"): the deck reader accepts card values outside
 /// the ranges the model reader declares (e.g. a Card 4 diameter of 3.1e-96 in), so the converted
 /// model is refused with "...; valid: [lo, hi] unit". Each key is reported once on stderr and the
-/// input is not saved, so that the fuzzer can look past it; WHIRL_FUZZ_KEEP_KNOWN=1 aborts instead.
+/// input is not saved, so that the fuzzer can look past it; WHIRL_FUZZ_SKIP_KNOWN=1 skips it (fixed: by default it aborts).
 bool knownRangeGap(const std::string& message) {
   if (whirl::fuzz::keepKnown() || message.find("; valid: ") == std::string::npos) return false;
   static std::set<std::string> seen;

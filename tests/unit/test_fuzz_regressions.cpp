@@ -1,7 +1,6 @@
 // Regression tests of the inputs the libFuzzer targets found (tests/fuzz/, docs/validation.md,
 // "Fuzzing"): each feeds the saved input to the reader and expects the one InputError the
-// reader promises. A test is DISABLED_ while its fix is pending in a file this change does not
-// own; its comment says where the fix belongs.
+// reader promises. Each comment says where the fix is.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -33,10 +32,9 @@ std::string errorOf(const std::string& text) {
 // is_string_delimiter(*cp)` (an assert failure with assertions on, undefined behaviour under
 // NDEBUG, like the "[[[" TomlGuard.cpp refuses). Any table header whose first non-blank after
 // "[" or "[[" is not A-Za-z0-9_-, a quote or "]" does it. The fix belongs in
-// kernel/io/src/TomlGuard.cpp (refuse such headers before toml++ parses them); until then this
-// test stays disabled, as running it is undefined behaviour (tests/fuzz/FuzzSupport.hpp,
+// kernel/io/src/TomlGuard.cpp (refuses such headers before toml++ parses them; fixed 2026-12-20) (tests/fuzz/FuzzSupport.hpp,
 // knownTomlGuardGap, keeps the fuzz targets past it).
-TEST(FuzzRegression, DISABLED_TableHeaderThatCannotStartAKeyIsRefusedBeforeToml) {
+TEST(FuzzRegression, TableHeaderThatCannotStartAKeyIsRefusedBeforeToml) {
   for (const std::string header : {"[{", "[{a}]", "[=]", "[.a]", "[#]", "[", "[ {", "[[{", "[[ [a]]", "[[=]]"}) {
     SCOPED_TRACE(header);
     const std::string message = errorOf("[model]\nunits = \"si\"\n" + header + "\n");
@@ -49,8 +47,8 @@ TEST(FuzzRegression, DISABLED_TableHeaderThatCannotStartAKeyIsRefusedBeforeToml)
 // undefined behaviour under NDEBUG): a date-time whose time part does not start with a digit
 // after the 'T' (parse_time: `is_decimal_digit(*cp)`), and an array element that starts with a
 // value terminator '}' (parse_value: `!is_value_terminator(*cp)`). Fix in
-// kernel/io/src/TomlGuard.cpp; disabled until then (running it is undefined behaviour).
-TEST(FuzzRegression, DISABLED_ValuesTomlppMisparsesAreRefusedBeforeToml) {
+// kernel/io/src/TomlGuard.cpp (fixed 2026-12-20).
+TEST(FuzzRegression, ValuesTomlppMisparsesAreRefusedBeforeToml) {
   // third runs (model 361,123 executions, isolator 92,864): "0991-02-=7 0" (a broken date,
   // then a blank and a digit) reaches the same parse_value assumption by another path
   for (const std::string value : {"1989-05-27Tn2:00Z", "[}", "[1, }", "[44.9, }]", "0991-02-=7 0"}) {
@@ -66,8 +64,8 @@ TEST(FuzzRegression, DISABLED_ValuesTomlppMisparsesAreRefusedBeforeToml) {
 // in is_non_ascii_horizontal_whitespace through toml++'s value scan (UBSan: "execution reached
 // an unreachable program point"): the defect item 7 guards against, by another path. Fix in
 // kernel/io/src/TomlGuard.cpp (a quote opens a string only where a value or key can start);
-// disabled until then (running it is undefined behaviour).
-TEST(FuzzRegression, DISABLED_NonAsciiAfterAQuoteInsideABareValueIsRefused) {
+// fixed 2026-12-20.
+TEST(FuzzRegression, NonAsciiAfterAQuoteInsideABareValueIsRefused) {
   for (const std::string value : {"1'\xd0\xa2", "1\"\xd0\xa2", "+y.ha'\xc8\x90lf"}) {
     SCOPED_TRACE(value);
     const std::string message = errorOf("[model]\nunits = \"si\"\na = " + value + "\n");
