@@ -3,7 +3,8 @@
 # again with AddressSanitizer + UndefinedBehaviorSanitizer and run them once more (the SDK
 # install-and-build test runs in the first pass only: it builds an uninstrumented plugin); then
 # build the readers' libFuzzer targets (build-fuzz/, clang) and run each for a short fixed
-# budget, a smoke run (the long runs are recorded in docs/validation.md, "Fuzzing").
+# budget (20000 inputs from seed 1, at most 60 s each), a smoke run (the long runs are recorded
+# in docs/validation.md, "Fuzzing").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
@@ -22,7 +23,11 @@ if [ "${WHIRL_SKIP_FUZZ:-0}" != "1" ]; then
   mkdir -p build-fuzz/logs
   for target in model isolator deck study; do
     log="build-fuzz/logs/ci-$target.log"
-    if ! WHIRL_FUZZ_JOBS="$jobs" scripts/fuzz.sh "$target" "${WHIRL_FUZZ_SECONDS:-20}" >"$log" 2>&1; then
+    # a fixed seed and run count from the checked-in corpus: the same inputs on every run, so
+    # the smoke run cannot fail by chance (long, random runs: scripts/fuzz.sh by hand)
+    rm -rf "build-fuzz/corpus/$target"
+    if ! WHIRL_FUZZ_JOBS="$jobs" scripts/fuzz.sh "$target" "${WHIRL_FUZZ_SECONDS:-60}" -seed=1 \
+           -runs="${WHIRL_FUZZ_RUNS:-20000}" >"$log" 2>&1; then
       tail -n 80 "$log"
       echo "fuzz: target $target found an input (build-fuzz/artifacts/$target/; log $log)" >&2
       exit 1

@@ -25,6 +25,7 @@ target_compile_features(whirl_fuzz_toml PUBLIC cxx_std_17)
 set(_k ${PROJECT_SOURCE_DIR}/kernel)
 add_library(whirl_fuzz_readers STATIC
   ${_k}/sdk/src/core/Error.cpp
+  ${_k}/sdk/src/core/Files.cpp
   ${_k}/sdk/src/core/NumberText.cpp
   ${_k}/sdk/src/core/Params.cpp
   ${_k}/sdk/src/core/Units.cpp
