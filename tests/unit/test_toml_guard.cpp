@@ -91,6 +91,19 @@ TEST(TomlGuard, RefusesNonAsciiAfterALineEndingBackslash) {
   EXPECT_NE(e.find("guard.toml:2: a non-ASCII character right after a line-ending backslash"), std::string::npos) << e;
 }
 
+// Found by fuzz_isolator's 10^6 run (after 364,383 executions): an escape backslash before a
+// non-ASCII character in a multi-line basic string reaches TOML_UNREACHABLE (toml++ tests it
+// for whitespace); refused in single-line strings too (an invalid escape anyway).
+TEST(TomlGuard, RefusesABackslashBeforeANonAsciiCharacter) {
+  for (const std::string value : {"\"\"\"a.\\\\\\\xef\xb3\xbf\\\\x\"\"\"", "\"\"\"a\\  \xc3\xa9\"\"\"", "\"x\\\xc3\xa9\""}) {
+    const std::string e = errorOf(kModel + "a = " + value + "\n");
+    EXPECT_NE(e.find("guard.toml:12: a backslash before a non-ASCII character"), std::string::npos) << value << ": " << e;
+  }
+  // an escaped backslash before a non-ASCII character is fine
+  const std::string ok = errorOf(kModel + "[extra]\na = \"x\\\\\xc3\xa9\"\n");
+  EXPECT_EQ(ok.find("backslash"), std::string::npos) << ok;
+}
+
 TEST(TomlGuard, RefusesMalformedUtf8InStringsAndComments) {
   for (const std::string& bad : {std::string("name = \"\xff\"\n"), std::string("# \xc0\xaf overlong\n"),
                                  std::string("name = '\xed\xa0\x80'\n"), std::string("name = \"\xe2\x82\"\n")}) {

@@ -141,6 +141,9 @@ class Guard {
   void singleLine(char quote) {
     ++i_;
     while (i_ < t_.size() && t_[i_] != quote && t_[i_] != '\n') {
+      if (quote == '"' && t_[i_] == '\\' && i_ + 1 < t_.size() && std::uint8_t(t_[i_ + 1]) >= 0x80)
+        fail("a backslash before a non-ASCII character in a string (valid escapes: \\b \\t \\n \\f \\r \\\" "
+             "\\\\ \\uXXXX \\UXXXXXXXX)");
       if (quote == '"' && t_[i_] == '\\' && i_ + 1 < t_.size() && t_[i_ + 1] != '\n') i_ += 1;  // escaped char
       content();
     }
@@ -156,6 +159,10 @@ class Guard {
         // character, so the first one after it must be ASCII
         std::size_t k = i_ + 1;
         while (k < t_.size() && (t_[k] == ' ' || t_[k] == '\t' || t_[k] == '\r')) ++k;
+        // an escape of a non-ASCII character is invalid, and toml++ tests it for whitespace
+        if (k < t_.size() && std::uint8_t(t_[k]) >= 0x80)
+          fail("a backslash before a non-ASCII character in a string (valid escapes: \\b \\t \\n \\f \\r \\\" "
+               "\\\\ \\uXXXX \\UXXXXXXXX)");
         if (k < t_.size() && t_[k] == '\n') {
           while (k < t_.size() && (t_[k] == ' ' || t_[k] == '\t' || t_[k] == '\r' || t_[k] == '\n')) {
             if (t_[k] == '\n') ++line_;
