@@ -260,6 +260,10 @@ std::vector<LateralMode> naturalFrequencies(const RotorModel& model, const Eleme
       const bool exact = (spin == 0.0 || system.totalPolarInertia() == 0.0) &&
                          system.bearingsConstant({spin, rq.nu_min, Whirl::Forward}, {spin, rq.nu_max, Whirl::Forward});
       CoupledFrequencyFunction f(system, spin, exact);
+      checkRootCount(f, grid,
+                     "natural frequencies at " + significant(radPerSecToRpm(spin)) + " rpm, coupled whirl: the window " +
+                         significant(radPerSecToHz(rq.nu_min)) + " .. " + significant(radPerSecToHz(rq.nu_max)) + " Hz",
+                     "lower the upper bound (f_max_hz) or split the window into frequency_groups_hz");
       const SearchResult r = search.findRoots(f, grid);
       std::ostringstream prefix;
       prefix << radPerSecToRpm(spin) << " rpm coupled: ";
@@ -328,6 +332,10 @@ std::vector<LateralMode> criticalSpeeds(const RotorModel& model, const ElementTr
                        system.bearingsConstant({rq.spin_min, rq.order * rq.spin_min, Whirl::Forward},
                                                {rq.spin_max, rq.order * rq.spin_max, Whirl::Forward});
     CoupledOrderLineFunction f(system, rq.order, exact);
+    checkRootCount(f, grid,
+                   "critical speeds (coupled whirl): the window " + significant(radPerSecToRpm(rq.spin_min)) + " .. " +
+                       significant(radPerSecToRpm(rq.spin_max)) + " rpm",
+                   "lower the upper bound (rpm_max) or split the window into speed_groups_rpm");
     const SearchResult r = search.findRoots(f, grid);
     collect(stats, r, "critical speeds (coupled): ");
     if (stats) stats->evaluations += f.evaluations();
