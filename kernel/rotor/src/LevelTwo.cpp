@@ -6,8 +6,6 @@
 #include <Eigen/Dense>
 
 #include "whirl/rotor/Pedestal.hpp"
-#include "whirl/rotor/Sweep.hpp"
-#include "whirl/core/NumberText.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/core/Units.hpp"
 
@@ -265,10 +263,6 @@ std::vector<LevelTwoMode> asynchronousResonances(const LevelTwo& l2, const Eigen
       }
       const bool exact = (spin == 0.0 || pr == WhirlProblem::Backward) && constant;
       LevelTwoFrequencyFunction f(l2, spin, pr, exact && iso);
-      checkRootCount(f, grid,
-                     "resonances at " + significant(radPerSecToRpm(spin)) + " rpm: the window " +
-                         significant(radPerSecToHz(rq.nu_min)) + " .. " + significant(radPerSecToHz(rq.nu_max)) + " Hz",
-                     "lower the upper bound (f_max_hz) or split the window into frequency_groups_hz");
       const SearchResult r = search.findRoots(f, grid);
       if (evaluations) *evaluations += f.evaluations();
       if (warnings) {
