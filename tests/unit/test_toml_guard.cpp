@@ -63,6 +63,11 @@ TEST(TomlGuard, RefusesMismatchedClosersAndATimeWithoutItsDigit) {
     EXPECT_NE(e.find("guard.toml:12: a '"), std::string::npos) << value << ": " << e;
     EXPECT_NE(e.find("closes a"), std::string::npos) << value << ": " << e;
   }
+  // fuzz_isolator's second 10^6 run: a date, a blank and a digit that starts no time
+  for (const std::string value : {"1979-04-27 7 50.0", "1979-04-27 07", "1979-04-27 0:00"}) {
+    const std::string e = errorOf(kModel + "a = " + value + "\n");
+    EXPECT_NE(e.find("guard.toml:12: a date followed by a blank and a digit"), std::string::npos) << value << ": " << e;
+  }
   for (const std::string value : {"1989-05-27Tn2:00Z", "1989-05-27t", "1989-05-27T"}) {
     const std::string e = errorOf(kModel + "a = " + value + "\n");
     EXPECT_NE(e.find("guard.toml:12: a date-time whose time does not start with a digit"), std::string::npos)
@@ -70,7 +75,8 @@ TEST(TomlGuard, RefusesMismatchedClosersAndATimeWithoutItsDigit) {
   }
   // valid dates, times, nested arrays and inline tables pass the guard (toml++ reads them; the
   // model reader then refuses the unknown key, which is not a guard message)
-  for (const std::string value : {"1979-05-27T07:32:00Z", "1979-05-27t07:32:00", "1979-05-27", "[[1], {b = [2]}]",
+  for (const std::string value : {"1979-05-27T07:32:00Z", "1979-05-27t07:32:00", "1979-05-27", "1979-05-27 07:32:00",
+                                  "[1979-05-27, 2]", "[[1], {b = [2]}]",
                                   "{c = {d = [1, [2]]}}"}) {
     const std::string e = errorOf(kModel + "[extra]\na = " + value + "\n");
     EXPECT_EQ(e.find("closes a"), std::string::npos) << value << ": " << e;

@@ -61,6 +61,10 @@ class Guard {
         }
         if ((c == 'T' || c == 't') && dateBefore() && !(i_ + 1 < t_.size() && t_[i_ + 1] >= '0' && t_[i_ + 1] <= '9'))
           fail("a date-time whose time does not start with a digit after the 'T' (valid: 1979-05-27T07:32:00)");
+        // a date, a blank and a digit: toml++ reads a date-time and asserts the time is whole
+        if (c == ' ' && dateBefore() && i_ + 1 < t_.size() && digit(t_[i_ + 1]) &&
+            !(i_ + 5 < t_.size() && digit(t_[i_ + 2]) && t_[i_ + 3] == ':' && digit(t_[i_ + 4]) && digit(t_[i_ + 5])))
+          fail("a date followed by a blank and a digit that is not a time (valid: 1979-05-27 07:32:00)");
         if (c == '-' && datePrefix() && !dateAfter())
           fail("a value that starts like a date but is not one (valid: YYYY-MM-DD, e.g. 1979-05-27)");
         if (c != ' ' && c != '\t' && c != '\r') {
