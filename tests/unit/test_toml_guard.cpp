@@ -100,6 +100,19 @@ TEST(TomlGuard, RefusesNonAsciiAfterALineEndingBackslash) {
 // Found by fuzz_isolator's 10^6 run (after 364,383 executions): an escape backslash before a
 // non-ASCII character in a multi-line basic string reaches TOML_UNREACHABLE (toml++ tests it
 // for whitespace); refused in single-line strings too (an invalid escape anyway).
+// fuzz_isolator after fix 9: "2 = 1u-='colatoz" + U+FEED: a quote after a second '=' inside a
+// bare value, opening a string that never ends.
+TEST(TomlGuard, RefusesASecondEqualsSignAndAnUnterminatedString) {
+  const std::string e = errorOf(kModel + "a = 1u-='colatoz\xef\xbb\xad\n");
+  EXPECT_NE(e.find("guard.toml:12: a second '=' on the line"), std::string::npos) << e;
+  const std::string u = errorOf(kModel + "a = 'colatoz\xef\xbb\xad\n");
+  EXPECT_NE(u.find("guard.toml:12: a string that does not end on its line"), std::string::npos) << u;
+  // inline tables and '=' inside strings are fine
+  const std::string ok = errorOf(kModel + "[extra]\na = {b = 1, c = 'x = y'}\nd = \"=\"\n");
+  EXPECT_EQ(ok.find("second '='"), std::string::npos) << ok;
+  EXPECT_EQ(ok.find("does not end"), std::string::npos) << ok;
+}
+
 TEST(TomlGuard, RefusesABackslashBeforeANonAsciiCharacter) {
   for (const std::string value : {"\"\"\"a.\\\\\\\xef\xb3\xbf\\\\x\"\"\"", "\"\"\"a\\  \xc3\xa9\"\"\"", "\"x\\\xc3\xa9\""}) {
     const std::string e = errorOf(kModel + "a = " + value + "\n");

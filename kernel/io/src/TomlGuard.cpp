@@ -52,6 +52,12 @@ class Guard {
         newline();
       } else {
         if (c == '[' && line_start_ && open_.empty()) header();
+        // one key = value per line outside inline tables: a second '=' is inside a bare value
+        // ("a = 1u-='x..."), where toml++ misreads what follows
+        if (c == '=' && open_.empty()) {
+          if (equals_) fail("a second '=' on the line (a value cannot contain '=' outside a string)");
+          equals_ = true;
+        }
         if (c == '[' || c == '{') open_.push_back(c);
         if ((c == ']' || c == '}') && !open_.empty()) {
           // a closer of the other kind ("[}", "[1, }", "{]"): toml++ assumes it never starts a value
@@ -121,6 +127,7 @@ class Guard {
   }
   void newline() {
     last_ = '\n';
+    if (open_.empty()) equals_ = false;
     ++line_;
     ++i_;
     line_start_ = true;
@@ -151,7 +158,8 @@ class Guard {
       if (quote == '"' && t_[i_] == '\\' && i_ + 1 < t_.size() && t_[i_ + 1] != '\n') i_ += 1;  // escaped char
       content();
     }
-    if (i_ < t_.size() && t_[i_] == quote) ++i_;  // an unterminated string is toml++'s error to report
+    if (!(i_ < t_.size() && t_[i_] == quote)) fail("a string that does not end on its line");
+    ++i_;
     line_start_ = false;
   }
   void multiLine(char quote) {
@@ -194,6 +202,7 @@ class Guard {
   long line_ = 1;
   std::string open_;  // open [ and { (an array or inline table may span lines)
   char last_ = '\n';  // the last character outside strings and comments that is not blank
+  bool equals_ = false;  // the line's key = value '=' was seen (outside brackets)
   bool line_start_ = true;
 };
 
