@@ -8,6 +8,10 @@ namespace whirl::io {
 
 namespace {
 
+constexpr const char* kBackslashEscape =
+    "a backslash before a non-ASCII character in a string (valid escapes: \\b \\t \\n \\f \\r \\\" \\\\ "
+    "\\uXXXX \\UXXXXXXXX)";
+
 /// Length of the well-formed UTF-8 sequence at text[i] (1..4), or 0 if it is malformed.
 std::size_t utf8Length(const std::string& text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return k < text.size() ? std::uint8_t(text[k]) : std::uint8_t(0); };
@@ -153,8 +157,7 @@ class Guard {
     ++i_;
     while (i_ < t_.size() && t_[i_] != quote && t_[i_] != '\n') {
       if (quote == '"' && t_[i_] == '\\' && i_ + 1 < t_.size() && std::uint8_t(t_[i_ + 1]) >= 0x80)
-        fail("a backslash before a non-ASCII character in a string (valid escapes: \\b \\t \\n \\f \\r \\\" "
-             "\\\\ \\uXXXX \\UXXXXXXXX)");
+        fail(kBackslashEscape);
       if (quote == '"' && t_[i_] == '\\' && i_ + 1 < t_.size() && t_[i_ + 1] != '\n') i_ += 1;  // escaped char
       content();
     }
@@ -173,8 +176,7 @@ class Guard {
         while (k < t_.size() && (t_[k] == ' ' || t_[k] == '\t' || t_[k] == '\r')) ++k;
         // an escape of a non-ASCII character is invalid, and toml++ tests it for whitespace
         if (k < t_.size() && std::uint8_t(t_[k]) >= 0x80)
-          fail("a backslash before a non-ASCII character in a string (valid escapes: \\b \\t \\n \\f \\r \\\" "
-               "\\\\ \\uXXXX \\UXXXXXXXX)");
+          fail(kBackslashEscape);
         if (k < t_.size() && t_[k] == '\n') {
           while (k < t_.size() && (t_[k] == ' ' || t_[k] == '\t' || t_[k] == '\r' || t_[k] == '\n')) {
             if (t_[k] == '\n') ++line_;
