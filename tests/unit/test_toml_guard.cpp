@@ -113,6 +113,15 @@ TEST(TomlGuard, RefusesASecondEqualsSignAndAnUnterminatedString) {
   EXPECT_EQ(ok.find("does not end"), std::string::npos) << ok;
 }
 
+// fuzz_isolator after fix 10 (880,051 executions): "it = 14[" + three quotes + non-ASCII: a
+// bracket glued to a bare value, opening a multi-line string that never ends.
+TEST(TomlGuard, RefusesAGluedBracketAndAnUnendedMultiLineString) {
+  const std::string e = errorOf(kModel + "it = 14['''\xd3\x9c\n");
+  EXPECT_NE(e.find("guard.toml:12: a '[' after '4'"), std::string::npos) << e;
+  const std::string u = errorOf(kModel + "it = '''abc\n");
+  EXPECT_NE(u.find("a multi-line string that does not end"), std::string::npos) << u;
+}
+
 TEST(TomlGuard, RefusesABackslashBeforeANonAsciiCharacter) {
   for (const std::string value : {"\"\"\"a.\\\\\\\xef\xb3\xbf\\\\x\"\"\"", "\"\"\"a\\  \xc3\xa9\"\"\"", "\"x\\\xc3\xa9\""}) {
     const std::string e = errorOf(kModel + "a = " + value + "\n");

@@ -62,7 +62,13 @@ class Guard {
           if (equals_) fail("a second '=' on the line (a value cannot contain '=' outside a string)");
           equals_ = true;
         }
-        if (c == '[' || c == '{') open_.push_back(c);
+        if (c == '[' || c == '{') {
+          // a bracket opens a header, an array or an inline table, so it follows one of these;
+          // glued to other text ("a = 14['''") it is inside a bare value toml++ misreads
+          if (last_ != '\n' && last_ != '=' && last_ != '[' && last_ != ',')
+            fail(std::string("a '") + c + "' after '" + last_ + "' (an array or inline table must start a value)");
+          open_.push_back(c);
+        }
         if ((c == ']' || c == '}') && !open_.empty()) {
           // a closer of the other kind ("[}", "[1, }", "{]"): toml++ assumes it never starts a value
           if ((c == '}') != (open_.back() == '{'))
@@ -192,6 +198,7 @@ class Guard {
       }
       content();
     }
+    if (i_ >= t_.size()) fail("a multi-line string that does not end");
     i_ = std::min(t_.size(), i_ + 3);
     // up to two more quotes may close the string ("""a"""")
     while (i_ < t_.size() && t_[i_] == quote) ++i_;
