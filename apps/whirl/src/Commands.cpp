@@ -1,3 +1,6 @@
+// The `whirl` commands: option parsing per command and printing, nothing else (the work is in
+// the kernel libraries). ~400 lines: one parser per command plus the one place library
+// exceptions become the one-line error; split per command if a command adds options.
 #include "Commands.hpp"
 
 #include <unistd.h>

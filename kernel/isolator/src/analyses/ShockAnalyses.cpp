@@ -1,7 +1,7 @@
 // The shock analyses of the isolated mass: `half_sine` (a half-sine base pulse) and `arbitrary`
 // (a measured base acceleration history): the exact modal solution and/or the time integrator,
 // the extremes at the CG and at the isolators, their cross-check, the time histories and the
-// shock response spectra of the input and of the CG response. (410 lines: the two analyses
+// shock response spectra of the input and of the CG response. (~480 lines with the memory estimate of issue 17: the two analyses
 // share every table and step but their input; one file keeps them from drifting apart.)
 #include <algorithm>
 #include <chrono>

@@ -1,6 +1,8 @@
 // The guards of the plugin interfaces (whirl/plugin/Guard.hpp): every call into a plugin runs
 // inside a handler that names the plugin, its file and the place; cheap checks of what it
-// returns. Only the error path builds strings.
+// returns. Only the error path builds strings. (~490 lines: one small guard class per plugin
+// interface, six in all, sharing one handler and one set of value checks; splitting them by
+// interface would repeat those; split when an interface's guard grows past a screen.)
 #include "whirl/plugin/Guard.hpp"
 
 #include <cxxabi.h>
