@@ -141,27 +141,7 @@ TEST(ShockMemory, EndTime1500IsRefusedBeforeAllocatingWithTheEstimate) {
 
 namespace {
 
-std::string onBearing(const std::string& lines) {
-  return R"([model]
-units = "si"
-[[material]]
-density = 7850
-elastic_modulus = 2e11
-shear_modulus = 8e10
-[[segment]]
-length = 0.5
-outer_diameter = 0.05
-count = 4
-[[bearing]]
-name = "left"
-station = 1
-)" + lines + R"([[bearing]]
-name = "right"
-station = 5
-model = "linear"
-k = 1e7
-)";
-}
+std::string onBearing(const std::string& lines) { return whirl::test::shaftOnBearings(lines); }
 
 const std::string kJournal = "model = \"short_bearing\"\ndiameter = 0.05\nlength = 0.02\nclearance = 5e-5\nviscosity = 0.02\n"
                              "static_load = 500\n";

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "CliSupport.hpp"
+#include "TestSupport.hpp"
 #include "whirl/core/Error.hpp"
 #include "whirl/plugin/Registry.hpp"
 
@@ -27,25 +28,7 @@ fs::path scratch() { return test::scratchDir("whirl_plugin_faults"); }
 
 /// A shaft on two bearings: `left` (station 1) of model `left_model` (with the lines `left_params`), `right` linear.
 std::string model(const std::string& left_model, const std::string& left_params = "") {
-  return R"([model]
-units = "si"
-[[material]]
-density = 7850
-elastic_modulus = 2e11
-shear_modulus = 8e10
-[[segment]]
-length = 0.5
-outer_diameter = 0.05
-count = 4
-[[bearing]]
-name = "left"
-station = 1
-model = ")" + left_model + "\"\n" + left_params + R"([[bearing]]
-name = "right"
-station = 5
-model = "linear"
-k = 1e7
-)";
+  return whirl::test::shaftOnBearings("model = \"" + left_model + "\"\n" + left_params);
 }
 
 const std::string kNaturalFrequencies = "[analysis]\nrun = natural_frequencies\n[natural_frequencies]\nf_max_hz = 2000\n";

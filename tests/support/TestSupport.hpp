@@ -73,4 +73,28 @@ inline double freeFreeBetaL(int n) {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// A 2-m steel shaft (4 segments, SI) on two bearings: `left` at station 1 with the lines
+/// `left_lines` (its model and parameters), `right` at station 5 linear, k = 1e7 N/m.
+inline std::string shaftOnBearings(const std::string& left_lines) {
+  return R"([model]
+units = "si"
+[[material]]
+density = 7850
+elastic_modulus = 2e11
+shear_modulus = 8e10
+[[segment]]
+length = 0.5
+outer_diameter = 0.05
+count = 4
+[[bearing]]
+name = "left"
+station = 1
+)" + left_lines + R"([[bearing]]
+name = "right"
+station = 5
+model = "linear"
+k = 1e7
+)";
+}
+
 }  // namespace whirl::test
